@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(pfemFoam VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra)
+
+# Debian 12 packages, through their imported targets (see etc/installDependencies).
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(CGAL 5.5 REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS kinsol nvecserial)
+find_package(VTK 9.1 REQUIRED CONFIG COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(GTest REQUIRED CONFIG)
+
+# SuiteSparse 5.12 on Debian 12 ships no CMake config and no .pc file.
+find_path(SUITESPARSE_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIB umfpack REQUIRED)
+find_library(KLU_LIB klu REQUIRED)
+find_library(BTF_LIB btf REQUIRED)
+find_library(AMD_LIB amd REQUIRED)
+find_library(COLAMD_LIB colamd REQUIRED)
+find_library(CHOLMOD_LIB cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIB suitesparseconfig REQUIRED)
+add_library(SuiteSparse::SuiteSparse INTERFACE IMPORTED)
+target_include_directories(SuiteSparse::SuiteSparse INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(SuiteSparse::SuiteSparse INTERFACE
+  ${UMFPACK_LIB} ${KLU_LIB} ${BTF_LIB} ${CHOLMOD_LIB} ${AMD_LIB} ${COLAMD_LIB} ${SUITESPARSECONFIG_LIB})
+
+add_subdirectory(src)
+add_subdirectory(applications)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+option(PFEM_BUILD_BENCHMARKS "Build the benchmark helpers" ON)
+if(PFEM_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,16 @@
+# One folder per application; each folder's single main file is named after it.
+function(pfem_application dir)
+  get_filename_component(name ${dir} NAME)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE pfemFoam Boost::program_options)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endfunction()
+
+pfem_application(solvers/pfemFoamLikeSolver)
+pfem_application(utilities/blockPfemMesh)
+pfem_application(utilities/computeImpactForce)
+pfem_application(utilities/probeRunup)

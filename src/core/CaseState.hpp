@@ -1,0 +1,27 @@
+#pragma once
+// Everything one time folder holds: enough for ParaView and for an exact restart.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/Nodes.hpp"
+
+namespace pfem {
+
+using Triangle = std::array<int, 3>;  // node indices, counter-clockwise
+using Segment = std::array<int, 2>;   // node indices
+
+struct CaseState {
+  double time = 0.0;
+  std::int64_t timeIndex = 0;  // number of steps taken since the case began
+  Nodes nodes;
+  std::vector<Triangle> triangles;   // the current mesh (alpha shape)
+  std::vector<Segment> wallSegments;  // the wall polylines, as pairs of wall nodes
+  // Solver state that a restart needs to continue exactly as a straight run would
+  // (e.g. "deltaT", "stepsSinceRemesh"). Written as VTK field data.
+  std::map<std::string, double> solverState;
+};
+
+}  // namespace pfem

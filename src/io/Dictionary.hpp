@@ -1,0 +1,129 @@
+#pragma once
+// Reader for OpenFOAM-syntax dictionaries (system/controlDict, constant/..., ...).
+//
+// Syntax: optional `FoamFile { ... }` header (kept out of keys()); `key value;` with
+// one or more tokens; sub-dictionaries `name { ... }`; lists `( ... )` and `N( ... )`
+// (N checked); vectors `(x y)`; words, "quoted strings", numbers, booleans
+// (yes/no/on/off/true/false); `//` and `/* */` comments; `#include "file"` (relative
+// to the including file) and `#includeIfPresent "file"`; `$name`, `$sub/key` and
+// `$../key` expansion (scoped like OpenFOAM: the current dictionary, then its parents);
+// quoted regex keys `"(water|mud)" { ... }` (exact keys win over regex keys, the last
+// regex defined wins); dimensioned entries `mu [1 -1 -1 0 0 0 0] 1e-3;`. Unsupported
+// directives (`#calc`, `#codeStream`, `#eval`, ...) are refused with an InputError.
+//
+// Every error is an InputError naming file, line, column, the key path ("water/rho"),
+// what was found and what was expected. A missing or unknown key gets the nearest
+// valid one: "did you mean 'writeInterval'?".
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/InputError.hpp"
+#include "core/Vector.hpp"
+#include "io/Dimensions.hpp"
+
+namespace pfem {
+
+// One item of a value: a word, a quoted string, a number, a dimension set `[...]`, or a
+// parenthesized list of items.
+struct ValueItem {
+  enum class Kind { word, string, number, dimensions, list };
+  Kind kind = Kind::word;
+  std::string text;              // word or string contents; number as written
+  double number = 0.0;           // for numbers
+  bool isInteger = false;        // number written without '.', 'e' or 'E'
+  std::vector<ValueItem> items;  // for lists (and the 7 numbers of a dimension set)
+  SourceLocation where;
+};
+
+class Dictionary;
+
+// A `key value;` entry or a `key { ... }` sub-dictionary.
+class Entry {
+ public:
+  const std::string& key() const { return key_; }
+  const std::string& keyPath() const { return keyPath_; }  // "water/rho"
+  const SourceLocation& where() const { return where_; }
+  bool isDict() const { return dict_ != nullptr; }
+  const Dictionary& dict() const;                 // InputError if not a dictionary
+  const std::vector<ValueItem>& items() const;    // InputError if a dictionary
+
+  // Typed conversion; InputError (with location and what was found) when the entry
+  // does not have that form. Supported T: double, int, std::int64_t, bool, std::string
+  // (a word or a quoted string), Vector (a list of `dim` numbers), std::vector<double>,
+  // std::vector<int>, std::vector<std::string>, std::vector<Vector>,
+  // std::vector<std::vector<double>> (a table). A leading dimension set is refused here:
+  // read dimensioned scalars with Dictionary::getDimensioned.
+  template <class T>
+  T as() const;
+
+  [[noreturn]] void error(const std::string& message) const;  // InputError at this entry
+
+ private:
+  friend class Dictionary;
+  friend class DictionaryParser;
+  std::string key_, keyPath_;
+  SourceLocation where_;
+  bool regexKey_ = false;
+  std::vector<ValueItem> items_;
+  std::shared_ptr<Dictionary> dict_;
+};
+
+class Dictionary {
+ public:
+  Dictionary();
+  static Dictionary fromFile(const std::filesystem::path& file);  // InputError if unreadable
+  static Dictionary fromString(std::string_view text, const std::string& fileName = "<string>");
+
+  const std::string& keyPath() const { return keyPath_; }  // "" for the top level
+  const SourceLocation& where() const { return where_; }
+  const std::string& fileName() const { return where_.file; }
+
+  bool found(const std::string& key) const;  // exact key or regex match
+  bool isDict(const std::string& key) const;
+  const Entry* findEntry(const std::string& key) const;  // nullptr if absent
+  const Entry& entry(const std::string& key) const;       // InputError (did you mean) if absent
+  const Dictionary& subDict(const std::string& key) const;
+  const Dictionary* findDict(const std::string& key) const;
+  std::vector<std::string> keys() const;  // exact keys in file order (FoamFile excluded)
+
+  template <class T>
+  T get(const std::string& key) const {
+    return entry(key).as<T>();
+  }
+  template <class T>
+  T getOrDefault(const std::string& key, const T& fallback) const {
+    const Entry* e = findEntry(key);
+    return e ? e->as<T>() : fallback;
+  }
+
+  // `key [dims] value;` or `key value;`. When the entry carries dimensions they must equal
+  // `expected` (InputError naming both otherwise).
+  double getDimensioned(const std::string& key, const Dimensions& expected) const;
+  double getDimensionedOrDefault(const std::string& key, const Dimensions& expected,
+                                 double fallback) const;
+
+  // Unknown keys are errors in the dictionaries we define: throws InputError at the first
+  // key not in `allowed` (FoamFile excepted), with "did you mean '<nearest>'?".
+  void checkKeys(const std::vector<std::string>& allowed) const;
+
+  // InputError at the entry `key` (or at this dictionary when absent).
+  [[noreturn]] void error(const std::string& key, const std::string& message) const;
+
+ private:
+  friend class Entry;
+  friend class DictionaryParser;
+  std::string keyPath_;
+  SourceLocation where_;
+  std::vector<Entry> entries_;  // in file order; a later duplicate key replaces the earlier
+  const Dictionary* parent_ = nullptr;
+};
+
+// The valid key closest to `key` by edit distance, or "" if none is reasonably close.
+std::string nearestKey(const std::string& key, const std::vector<std::string>& candidates);
+
+}  // namespace pfem

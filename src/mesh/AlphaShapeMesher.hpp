@@ -1,0 +1,44 @@
+#pragma once
+// The PFEM mesh (DESIGN.md section 5, step 1): CGAL Delaunay triangulation of all nodes
+// (particles and wall nodes), filtered by the alpha-shape test. The only CGAL user; no
+// CGAL type appears in this header.
+#include <vector>
+
+#include "core/CaseState.hpp"
+
+namespace pfem {
+
+struct MeshingStatistics {
+  std::size_t delaunayTriangles = 0;
+  std::size_t keptTriangles = 0;
+  std::size_t freeSurfaceNodes = 0;
+  std::size_t isolatedParticles = 0;
+};
+
+class AlphaShapeMesher {
+ public:
+  // alpha: a triangle is kept when its circumradius < alpha * h, h the mean spacing of
+  // its three nodes (DESIGN: alpha ~ 1.2-1.4).
+  explicit AlphaShapeMesher(double alpha) : alpha_(alpha) {}
+
+  // Triangulates nodes.x; keeps the triangles that pass the alpha test and are not made
+  // of wall nodes only; orients them counter-clockwise. Then sets the freeSurface,
+  // isolated and interface flags of the particles (see setBoundaryFlags).
+  MeshingStatistics mesh(Nodes& nodes, std::vector<Triangle>& triangles) const;
+
+  double alpha() const { return alpha_; }
+
+ private:
+  double alpha_;
+};
+
+// Flags from a given mesh, without CGAL: a particle is freeSurface if it lies on an edge
+// used by exactly one triangle, isolated if it is in no triangle, interface if it shares
+// a triangle with a particle of another material. Wall nodes keep only the wall flag.
+void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles);
+
+// An order of the points along a space-filling curve (CGAL's spatial sort), used to
+// number unknowns so that neighbours are close in memory and in the matrix.
+std::vector<int> spatialOrder(const std::vector<Vector>& points);
+
+}  // namespace pfem
