@@ -16,6 +16,17 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra)
+# g++ 12 at -O3 reports false -Wrestrict warnings inside libstdc++'s std::string
+# (GCC bug 105329); they point at no code of ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+
+# Our own switch: some packages' CMake configs set BUILD_TESTING off behind our back.
+option(PFEM_BUILD_TESTS "Build the test suite" ON)
+if(PFEM_BUILD_TESTS)
+  enable_testing()
+endif()
 
 # Debian 12 packages, through their imported targets (see etc/installDependencies).
 find_package(Eigen3 3.4 REQUIRED CONFIG)
@@ -42,8 +53,7 @@ target_link_libraries(SuiteSparse::SuiteSparse INTERFACE
 add_subdirectory(src)
 add_subdirectory(applications)
 
-include(CTest)
-if(BUILD_TESTING)
+if(PFEM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 option(PFEM_BUILD_BENCHMARKS "Build the benchmark helpers" ON)

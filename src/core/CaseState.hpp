@@ -25,3 +25,15 @@ struct CaseState {
 };
 
 }  // namespace pfem
+
+namespace pfem {
+
+// Removes the nodes whose keep[i] is false, renumbering triangles and wall segments
+// (triangles and segments that lose a node are dropped).
+void removeNodes(CaseState& state, const std::vector<bool>& keep);
+
+// Applies a new node order (order[k] = old index of the node that becomes k) to the
+// nodes, triangles and wall segments.
+void reorderNodes(CaseState& state, const std::vector<int>& order);
+
+}  // namespace pfem

@@ -1,0 +1,54 @@
+#include "post/FrontPosition.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+namespace pfem {
+
+double frontPosition(const Nodes& nodes, int material, const Vector& origin,
+                     const Vector& direction) {
+  double front = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (nodes.material[i] == material && !(nodes.flags[i] & NodeFlag::isolated))
+      front = std::max(front, (nodes.x[i] - origin).dot(direction));
+  return front;
+}
+
+namespace {
+int materialIndex(const Dictionary& dict, const FunctionContext& context) {
+  const std::string name = dict.get<std::string>("material");
+  for (std::size_t m = 0; m < context.materialNames.size(); ++m)
+    if (context.materialNames[m] == name) return int(m);
+  std::string known;
+  for (const auto& n : context.materialNames) known += (known.empty() ? "" : ", ") + n;
+  dict.error("material", "unknown material '" + name + "'; the phases are: " + known);
+}
+}  // namespace
+
+FrontPosition::FrontPosition(const std::string& name, const Dictionary& dict,
+                             const FunctionContext& context)
+    : material_(materialIndex(dict, context)),
+      origin_(dict.getOrDefault<Vector>("origin", Vector::Zero())),
+      direction_(dict.getOrDefault<Vector>("direction", Vector(1, 0))),
+      file_(postProcessingFile(context.caseDir, name, context.startTimeName, "front.dat"),
+            {"time", "front"},
+            {"Front position of '" + dict.get<std::string>("material") +
+             "': max over meshed particles of (x - origin).direction [m]"}) {
+  dict.checkKeys({"type", "material", "origin", "direction"});
+  if (!(direction_.norm() > 0)) dict.error("direction", "expected a non-zero vector");
+  direction_.normalize();
+}
+
+void FrontPosition::execute(const CaseState& state) {
+  last_ = frontPosition(state.nodes, material_, origin_, direction_);
+  file_.append({state.time, last_});
+}
+
+std::string FrontPosition::progress() const {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "front %.4g", last_);
+  return buffer;
+}
+
+}  // namespace pfem

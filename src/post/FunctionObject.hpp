@@ -1,0 +1,41 @@
+#pragma once
+// Post-processing that the solver runs after every step (controlDict `functions { }`) and
+// that the stand-alone utilities run over time folders: the same code for both.
+//
+//   functions
+//   {
+//       front { type frontPosition; material water; direction (1 0); origin (0 0); }
+//   }
+//
+// Each function writes postProcessing/<name>/<startTime>/<file>.dat.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/CaseState.hpp"
+#include "io/Dictionary.hpp"
+
+namespace pfem {
+
+struct FunctionContext {
+  std::filesystem::path caseDir;
+  std::string startTimeName;               // names the postProcessing sub-folder
+  std::vector<std::string> materialNames;  // of the case
+};
+
+class FunctionObject {
+ public:
+  virtual ~FunctionObject() = default;
+  virtual void execute(const CaseState& state) = 0;  // after each step
+  virtual void flush() const = 0;                    // at write times and at the end
+  // One short "name value" for the progress line, or "" for none.
+  virtual std::string progress() const { return ""; }
+};
+
+// Builds every function of a `functions` dictionary (nullptr: none). InputError for an
+// unknown type (listing the known ones) or a bad entry.
+std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Dictionary* functions,
+                                                                 const FunctionContext& context);
+
+}  // namespace pfem

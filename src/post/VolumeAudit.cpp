@@ -1,0 +1,58 @@
+#include "post/VolumeAudit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pfem {
+
+std::vector<double> materialAreas(const Nodes& nodes, const std::vector<Triangle>& triangles) {
+  std::vector<double> area(nodes.materialNames.size(), 0.0);
+  for (const Triangle& t : triangles) {
+    const Vector e1 = nodes.x[t[1]] - nodes.x[t[0]];
+    const Vector e2 = nodes.x[t[2]] - nodes.x[t[0]];
+    const double a = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
+    int particles = 0;
+    for (int k = 0; k < 3; ++k) particles += nodes.material[t[k]] >= 0;
+    if (particles == 0) continue;
+    for (int k = 0; k < 3; ++k)
+      if (nodes.material[t[k]] >= 0) area[nodes.material[t[k]]] += a / particles;
+  }
+  return area;
+}
+
+namespace {
+std::vector<std::string> columnsFor(const std::vector<std::string>& names) {
+  std::vector<std::string> columns{"time"};
+  for (const auto& n : names) columns.push_back("V_" + n);
+  for (const auto& n : names) columns.push_back("drift_" + n);
+  return columns;
+}
+}  // namespace
+
+VolumeAudit::VolumeAudit(DataFile file, std::vector<std::string> materialNames,
+                         std::vector<double> initial)
+    : file_(std::move(file)),
+      names_(std::move(materialNames)),
+      initial_(std::move(initial)),
+      maxPerMaterial_(names_.size(), 0.0),
+      finalPerMaterial_(names_.size(), 0.0) {
+  file_ = DataFile(file_.path(), columnsFor(names_),
+                   {"Volume (area per unit depth, m^2) of each material and its drift (V - V0)/V0"});
+}
+
+void VolumeAudit::record(double time, const std::vector<double>& areas) {
+  std::vector<double> row{time};
+  row.insert(row.end(), areas.begin(), areas.end());
+  current_ = 0.0;
+  for (std::size_t m = 0; m < names_.size(); ++m) {
+    const double drift = initial_[m] > 0 ? (areas[m] - initial_[m]) / initial_[m] : 0.0;
+    row.push_back(drift);
+    finalPerMaterial_[m] = drift;
+    maxPerMaterial_[m] = std::max(maxPerMaterial_[m], std::abs(drift));
+    current_ = std::max(current_, std::abs(drift));
+  }
+  max_ = std::max(max_, current_);
+  file_.append(row);
+}
+
+}  // namespace pfem

@@ -1,0 +1,39 @@
+#pragma once
+// The volume (area, in 2D) of each material as the mesh sees it (DESIGN.md section 5,
+// step 5). PFEM gains or loses volume through the alpha shape and the free-surface
+// pressure condition; the drift |V - V0| / V0 is a first-class output.
+#include <vector>
+
+#include "core/CaseState.hpp"
+#include "post/DataFile.hpp"
+
+namespace pfem {
+
+// Area of each material: a triangle's area is shared among its particles' materials in
+// proportion to how many of its particles carry each (wall nodes carry none).
+std::vector<double> materialAreas(const Nodes& nodes, const std::vector<Triangle>& triangles);
+
+class VolumeAudit {
+ public:
+  // initial: V0 per material (from the case's first time, kept across restarts).
+  VolumeAudit(DataFile file, std::vector<std::string> materialNames, std::vector<double> initial);
+
+  void record(double time, const std::vector<double>& areas);
+  void flush() const { file_.flush(); }
+
+  // Largest |V - V0| / V0 over materials, now and over the run.
+  double currentDrift() const { return current_; }
+  double maxDrift() const { return max_; }
+  double maxDrift(std::size_t material) const { return maxPerMaterial_[material]; }
+  double finalDrift(std::size_t material) const { return finalPerMaterial_[material]; }
+  const std::vector<double>& initial() const { return initial_; }
+  const std::vector<std::string>& names() const { return names_; }
+
+ private:
+  DataFile file_;
+  std::vector<std::string> names_;
+  std::vector<double> initial_, maxPerMaterial_, finalPerMaterial_;
+  double current_ = 0.0, max_ = 0.0;
+};
+
+}  // namespace pfem

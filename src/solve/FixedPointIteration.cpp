@@ -1,0 +1,133 @@
+#include "solve/FixedPointIteration.hpp"
+
+#include <exception>
+#include <stdexcept>
+#include <type_traits>
+
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+
+namespace pfem {
+
+static_assert(std::is_same_v<realtype, double>, "KINSOL must be built in double precision");
+
+struct FixedPointIteration::Kinsol {
+  SUNContext context = nullptr;
+  void* memory = nullptr;
+  N_Vector iterate = nullptr;  // wraps the caller's vector (no copy)
+  N_Vector scale = nullptr;    // wraps the caller's scale
+  long size = -1;
+  int depth = -1;
+  // Per solve:
+  const Map* map = nullptr;
+  std::exception_ptr exception;
+  std::string kinsolMessage;
+
+  Kinsol() {
+    if (SUNContext_Create(nullptr, &context) != 0)
+      throw std::runtime_error("SUNDIALS: cannot create a context");
+  }
+  ~Kinsol() {
+    release();
+    SUNContext_Free(&context);
+  }
+  void release() {
+    if (memory) KINFree(&memory);
+    if (iterate) N_VDestroy(iterate);
+    if (scale) N_VDestroy(scale);
+    iterate = scale = nullptr;
+    size = -1;
+  }
+
+  static int evaluate(N_Vector y, N_Vector g, void* data) {
+    auto* self = static_cast<Kinsol*>(data);
+    try {
+      const long n = N_VGetLength(y);
+      Eigen::Map<const Eigen::VectorXd> yv(N_VGetArrayPointer(y), n);
+      Eigen::Map<Eigen::VectorXd> gv(N_VGetArrayPointer(g), n);
+      return (*self->map)(yv, gv) ? 0 : -1;
+    } catch (...) {
+      self->exception = std::current_exception();
+      return -1;
+    }
+  }
+  static void onError(int, const char*, const char* function, char* message, void* data) {
+    static_cast<Kinsol*>(data)->kinsolMessage = std::string(function) + ": " + message;
+  }
+
+  void prepare(Eigen::VectorXd& y, const Eigen::VectorXd& s, int andersonDepth) {
+    const long n = static_cast<long>(y.size());
+    if (n != size || andersonDepth != depth) {
+      release();
+      iterate = N_VMake_Serial(n, y.data(), context);
+      scale = N_VMake_Serial(n, const_cast<double*>(s.data()), context);
+      memory = KINCreate(context);
+      if (!iterate || !scale || !memory) throw std::runtime_error("KINSOL: out of memory");
+      // Anderson depth must be set before KINInit (TOOLCHAIN.md: after it, KINSol crashes).
+      check(KINSetMAA(memory, andersonDepth), "KINSetMAA");
+      check(KINInit(memory, evaluate, iterate), "KINInit");
+      check(KINSetUserData(memory, this), "KINSetUserData");
+      check(KINSetErrHandlerFn(memory, onError, this), "KINSetErrHandlerFn");
+      // Hand back the last accelerated iterate (the newest solve), not its predecessor.
+      check(KINSetReturnNewest(memory, SUNTRUE), "KINSetReturnNewest");
+      size = n;
+      depth = andersonDepth;
+    }
+    N_VSetArrayPointer(y.data(), iterate);
+    N_VSetArrayPointer(const_cast<double*>(s.data()), scale);
+  }
+  static void check(int flag, const char* what) {
+    if (flag != KIN_SUCCESS)
+      throw std::runtime_error(std::string("KINSOL: ") + what + " failed with flag " +
+                               std::to_string(flag));
+  }
+};
+
+FixedPointIteration::FixedPointIteration() : kinsol_(std::make_unique<Kinsol>()) {}
+FixedPointIteration::~FixedPointIteration() = default;
+
+FixedPointIteration::Result FixedPointIteration::solve(Eigen::VectorXd& y,
+                                                       const Eigen::VectorXd& scale,
+                                                       const Map& map, int andersonDepth,
+                                                       double tolerance, int maxIterations,
+                                                       const std::string* mapFailure) {
+  if (scale.size() != y.size()) throw std::logic_error("FixedPointIteration: scale size");
+  Result result;
+  if (y.size() == 0) {  // nothing to iterate on
+    result.converged = true;
+    return result;
+  }
+  Kinsol& k = *kinsol_;
+  k.prepare(y, scale, andersonDepth);
+  Kinsol::check(KINSetFuncNormTol(k.memory, tolerance), "KINSetFuncNormTol");
+  Kinsol::check(KINSetNumMaxIters(k.memory, maxIterations), "KINSetNumMaxIters");
+  k.map = &map;
+  k.exception = nullptr;
+  k.kinsolMessage.clear();
+
+  const int flag = KINSol(k.memory, k.iterate, KIN_FP, k.scale, k.scale);
+  long iterations = 0;
+  double norm = 0.0;
+  KINGetNumNonlinSolvIters(k.memory, &iterations);
+  KINGetFuncNorm(k.memory, &norm);
+  if (k.exception) std::rethrow_exception(k.exception);
+
+  result.iterations = static_cast<int>(iterations);
+  result.updateNorm = norm;
+  result.converged = flag == KIN_SUCCESS;
+  if (!result.converged) {
+    if (flag == KIN_MAXITER_REACHED)
+      result.failure = "no convergence in " + std::to_string(maxIterations) +
+                       " iterations (scaled update " + std::to_string(norm) + " > " +
+                       std::to_string(tolerance) + ")";
+    else if (flag == KIN_SYSFUNC_FAIL && mapFailure && !mapFailure->empty())
+      result.failure = *mapFailure;
+    else
+      result.failure = "KINSOL failed with flag " + std::to_string(flag) +
+                       (k.kinsolMessage.empty() ? "" : " (" + k.kinsolMessage + ")");
+  }
+  return result;
+}
+
+}  // namespace pfem

@@ -1,0 +1,210 @@
+#include "solve/LinearSolver.hpp"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseLU>
+
+#include <klu.h>
+#include <umfpack.h>
+
+namespace pfem {
+
+namespace {
+
+constexpr std::array<std::pair<LinearSolverType, std::string_view>, 3> solverNames{{
+    {LinearSolverType::sparseLU, "sparseLU"},
+    {LinearSolverType::umfpack, "umfpack"},
+    {LinearSolverType::klu, "klu"},
+}};
+
+using SparseMatrix = LinearSolver::SparseMatrix;
+
+void requireCompressedSquare(const SparseMatrix& matrix) {
+  if (!matrix.isCompressed() || matrix.rows() != matrix.cols())
+    throw std::logic_error("LinearSolver: expected a compressed square matrix");
+}
+
+class SparseLUSolver final : public LinearSolver {
+ public:
+  void analyzePattern(const SparseMatrix& matrix) override {
+    requireCompressedSquare(matrix);
+    lu_.analyzePattern(matrix);
+  }
+  bool factorize(const SparseMatrix& matrix) override {
+    lu_.factorize(matrix);
+    if (lu_.info() != Eigen::Success) {
+      failure_ = "SparseLU: " + lu_.lastErrorMessage();
+      return false;
+    }
+    return true;
+  }
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { x = lu_.solve(b); }
+  LinearSolverType type() const override { return LinearSolverType::sparseLU; }
+
+ private:
+  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
+};
+
+class UmfpackSolver final : public LinearSolver {
+ public:
+  UmfpackSolver() {
+    umfpack_di_defaults(control_.data());
+    // Iterative refinement costs one residual and one extra solve per step; the
+    // factorization of these systems is accurate to ~1e-13 without it (test_LinearSolver).
+    control_[UMFPACK_IRSTEP] = 0;
+  }
+  ~UmfpackSolver() override { release(); }
+
+  void analyzePattern(const SparseMatrix& matrix) override {
+    requireCompressedSquare(matrix);
+    release();
+    n_ = static_cast<int>(matrix.rows());
+    const int status =
+        umfpack_di_symbolic(n_, n_, matrix.outerIndexPtr(), matrix.innerIndexPtr(),
+                            matrix.valuePtr(), &symbolic_, control_.data(), info_.data());
+    if (status != UMFPACK_OK)
+      throw std::runtime_error("UMFPACK symbolic analysis failed, status " +
+                               std::to_string(status));
+    intWork_.resize(n_);
+    work_.resize(n_);
+  }
+  bool factorize(const SparseMatrix& matrix) override {
+    if (numeric_) umfpack_di_free_numeric(&numeric_);
+    const int status =
+        umfpack_di_numeric(matrix.outerIndexPtr(), matrix.innerIndexPtr(), matrix.valuePtr(),
+                           symbolic_, &numeric_, control_.data(), info_.data());
+    if (status != UMFPACK_OK) {
+      failure_ = status == UMFPACK_WARNING_singular_matrix
+                     ? "UMFPACK: singular matrix"
+                     : "UMFPACK numeric factorization failed, status " + std::to_string(status);
+      return false;
+    }
+    matrix_ = &matrix;
+    return true;
+  }
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    if (x.data() == b.data()) {
+      rhsCopy_ = b;
+      solveInto(rhsCopy_, x);
+    } else {
+      x.resize(b.size());
+      solveInto(b, x);
+    }
+  }
+  LinearSolverType type() const override { return LinearSolverType::umfpack; }
+
+ private:
+  void solveInto(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    umfpack_di_wsolve(UMFPACK_A, matrix_->outerIndexPtr(), matrix_->innerIndexPtr(),
+                      matrix_->valuePtr(), x.data(), b.data(), numeric_, control_.data(),
+                      info_.data(), intWork_.data(), work_.data());
+  }
+  void release() {
+    if (numeric_) umfpack_di_free_numeric(&numeric_);
+    if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
+  }
+  std::array<double, UMFPACK_CONTROL> control_{};
+  std::array<double, UMFPACK_INFO> info_{};
+  void* symbolic_ = nullptr;
+  void* numeric_ = nullptr;
+  const SparseMatrix* matrix_ = nullptr;
+  int n_ = 0;
+  std::vector<int> intWork_;
+  std::vector<double> work_;
+  Eigen::VectorXd rhsCopy_;
+};
+
+class KluSolver final : public LinearSolver {
+ public:
+  KluSolver() { klu_defaults(&common_); }
+  ~KluSolver() override { release(); }
+
+  void analyzePattern(const SparseMatrix& matrix) override {
+    requireCompressedSquare(matrix);
+    release();
+    n_ = static_cast<int>(matrix.rows());
+    symbolic_ = klu_analyze(n_, const_cast<int*>(matrix.outerIndexPtr()),
+                            const_cast<int*>(matrix.innerIndexPtr()), &common_);
+    if (!symbolic_)
+      throw std::runtime_error("KLU symbolic analysis failed, status " +
+                               std::to_string(common_.status));
+  }
+  bool factorize(const SparseMatrix& matrix) override {
+    int* Ap = const_cast<int*>(matrix.outerIndexPtr());
+    int* Ai = const_cast<int*>(matrix.innerIndexPtr());
+    double* Ax = const_cast<double*>(matrix.valuePtr());
+    if (numeric_) {
+      // Same pattern, slowly changing values (one remesh to the next): keep the pivot
+      // order of the last pivoting factorization unless the pivots have degraded, as
+      // measured by the reciprocal condition estimate min|u_ii|/max|u_ii|.
+      if (klu_refactor(Ap, Ai, Ax, symbolic_, numeric_, &common_) &&
+          klu_rcond(symbolic_, numeric_, &common_) && common_.rcond > 1e-3 * pivotedRcond_)
+        return true;
+      klu_free_numeric(&numeric_, &common_);
+    }
+    numeric_ = klu_factor(Ap, Ai, Ax, symbolic_, &common_);
+    if (!numeric_ || common_.status != KLU_OK) {
+      failure_ = common_.status == KLU_SINGULAR
+                     ? "KLU: singular matrix"
+                     : "KLU factorization failed, status " + std::to_string(common_.status);
+      if (numeric_) klu_free_numeric(&numeric_, &common_);
+      return false;
+    }
+    klu_rcond(symbolic_, numeric_, &common_);
+    pivotedRcond_ = common_.rcond;
+    return true;
+  }
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    if (x.data() != b.data()) x = b;
+    klu_solve(symbolic_, numeric_, n_, 1, x.data(), &common_);
+  }
+  LinearSolverType type() const override { return LinearSolverType::klu; }
+
+ private:
+  void release() {
+    if (numeric_) klu_free_numeric(&numeric_, &common_);
+    if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
+  }
+  klu_common common_{};
+  klu_symbolic* symbolic_ = nullptr;
+  klu_numeric* numeric_ = nullptr;
+  double pivotedRcond_ = 0.0;
+  int n_ = 0;
+};
+
+}  // namespace
+
+std::string_view linearSolverName(LinearSolverType type) {
+  for (const auto& [t, name] : solverNames)
+    if (t == type) return name;
+  return "unknown";
+}
+
+std::optional<LinearSolverType> linearSolverFromName(std::string_view name) {
+  for (const auto& [t, n] : solverNames)
+    if (n == name) return t;
+  return std::nullopt;
+}
+
+std::vector<std::string> linearSolverNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : solverNames) names.emplace_back(entry.second);
+  return names;
+}
+
+std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type) {
+  switch (type) {
+    case LinearSolverType::sparseLU:
+      return std::make_unique<SparseLUSolver>();
+    case LinearSolverType::umfpack:
+      return std::make_unique<UmfpackSolver>();
+    case LinearSolverType::klu:
+      return std::make_unique<KluSolver>();
+  }
+  throw std::logic_error("makeLinearSolver: unknown type");
+}
+
+}  // namespace pfem

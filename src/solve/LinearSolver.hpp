@@ -1,0 +1,50 @@
+#pragma once
+// Sparse direct solvers for the monolithic step system (DESIGN.md section 5, step 2).
+// The pattern is fixed between remeshes: analyzePattern() (ordering, symbolic analysis) runs
+// once per mesh and factorize() (numeric only) once per nonlinear iteration. SuiteSparse
+// stays inside LinearSolver.cpp; measurements in benchmarks/linearSolvers/README.md.
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace pfem {
+
+enum class LinearSolverType {
+  sparseLU,  // Eigen SparseLU, COLAMD ordering (no external library)
+  umfpack,   // SuiteSparse UMFPACK (multifrontal LU), symbolic analysis kept
+  klu,       // SuiteSparse KLU: full pivoting factorization after each analysis, then
+             // klu_refactor (same pivots) while the pivots stay good
+};
+
+std::string_view linearSolverName(LinearSolverType type);
+std::optional<LinearSolverType> linearSolverFromName(std::string_view name);
+std::vector<std::string> linearSolverNames();
+
+class LinearSolver {
+ public:
+  using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  virtual ~LinearSolver() = default;
+
+  // Ordering and symbolic analysis of a (compressed) square pattern.
+  virtual void analyzePattern(const SparseMatrix& matrix) = 0;
+  // Numeric factorization of a matrix with the pattern analysed last. False when the matrix
+  // is singular (or the factorization failed); failure() then says why.
+  virtual bool factorize(const SparseMatrix& matrix) = 0;
+  // x = A^-1 b with the last factorization. `x` may alias `b`.
+  virtual void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+
+  virtual LinearSolverType type() const = 0;
+  const std::string& failure() const { return failure_; }
+
+ protected:
+  std::string failure_;
+};
+
+std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type);
+
+}  // namespace pfem

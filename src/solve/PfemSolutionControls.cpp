@@ -1,0 +1,63 @@
+#include "solve/PfemSolutionControls.hpp"
+
+#include <cmath>
+
+namespace pfem {
+
+namespace {
+double positive(const Dictionary& d, const std::string& key, double fallback) {
+  const double v = d.getOrDefault<double>(key, fallback);
+  if (!(v > 0)) d.error(key, "expected a positive number, found " + std::to_string(v));
+  return v;
+}
+}  // namespace
+
+PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
+  dict.checkKeys({"FoamFile", "remeshing", "timeStepping", "walls", "domain", "nonlinear",
+                  "linear", "stabilization"});
+  PfemSolutionControls c;
+  if (const Dictionary* r = dict.findDict("remeshing")) {
+    r->checkKeys({"alpha", "qualityDrop", "minQuality", "contactDistance",
+                  "maxStepsBetweenRemeshes", "remeshEveryStep"});
+    RemeshingControls& m = c.remeshing;
+    m.alpha = positive(*r, "alpha", m.alpha);
+    if (m.alpha < 1.0 / std::sqrt(2.0))
+      r->error("alpha", "alpha below 1/sqrt(2) rejects even the triangles of a square lattice");
+    m.qualityDrop = r->getOrDefault<double>("qualityDrop", m.qualityDrop);
+    if (!(m.qualityDrop >= 0 && m.qualityDrop < 1))
+      r->error("qualityDrop", "expected a fraction in [0, 1)");
+    m.minQuality = r->getOrDefault<double>("minQuality", m.minQuality);
+    if (!(m.minQuality >= 0 && m.minQuality < 1))
+      r->error("minQuality", "expected a shape quality in [0, 1)");
+    m.contactDistance = r->getOrDefault<double>("contactDistance", m.contactDistance);
+    if (!(m.contactDistance >= 0)) r->error("contactDistance", "expected a number >= 0");
+    m.maxStepsBetweenRemeshes =
+        r->getOrDefault<int>("maxStepsBetweenRemeshes", m.maxStepsBetweenRemeshes);
+    if (m.maxStepsBetweenRemeshes < 1)
+      r->error("maxStepsBetweenRemeshes", "expected a whole number >= 1");
+    m.remeshEveryStep = r->getOrDefault<bool>("remeshEveryStep", m.remeshEveryStep);
+  }
+  if (const Dictionary* t = dict.findDict("timeStepping")) {
+    t->checkKeys({"minDeltaT", "maxIncrease"});
+    c.timeStepping.minDeltaT = positive(*t, "minDeltaT", c.timeStepping.minDeltaT);
+    c.timeStepping.maxIncrease = t->getOrDefault<double>("maxIncrease", 1.2);
+    if (!(c.timeStepping.maxIncrease >= 1))
+      t->error("maxIncrease", "expected a factor >= 1");
+  }
+  if (const Dictionary* w = dict.findDict("walls")) {
+    w->checkKeys({"clearance"});
+    c.wallClearance = w->getOrDefault<double>("clearance", c.wallClearance);
+    if (!(c.wallClearance >= 0 && c.wallClearance < 0.5))
+      w->error("clearance", "expected a fraction of h in [0, 0.5)");
+  }
+  if (const Dictionary* d = dict.findDict("domain")) {
+    d->checkKeys({"min", "max"});
+    DomainBox box{d->get<Vector>("min"), d->get<Vector>("max")};
+    if (!(box.max.array() > box.min.array()).all())
+      d->error("max", "expected max above min in every direction");
+    c.domain = box;
+  }
+  return c;
+}
+
+}  // namespace pfem

@@ -1,0 +1,58 @@
+#pragma once
+// The parts of system/pfemSolution that the time loop reads (the step solver reads
+// `nonlinear`, `linear` and `stabilization` itself, see StepSettings):
+//
+//   remeshing
+//   {
+//       alpha            1.3;   // keep a triangle if circumradius < alpha h
+//       qualityDrop      0.5;   // remesh when an element's shape quality falls below this
+//                               // fraction of its quality when it was made ...
+//       minQuality       0.05;  // ... or below this, or when it is inverted
+//       contactDistance  0.8;   // ... or when a boundary particle comes this close (times h)
+//                               // to a node it is not connected to (new contact)
+//       maxStepsBetweenRemeshes 20;
+//       remeshEveryStep  no;    // the classic PFEM choice; costs a triangulation per step
+//   }
+//   timeStepping { minDeltaT 1e-7; maxIncrease 1.2; }
+//   walls { clearance 0.05; }  // a particle never ends a step closer than clearance h to a wall
+//   domain { min (-1 -1); max (2 2); } // particles leaving it are removed (default: the
+//                                      // walls' bounding box grown by a quarter of its size)
+#include <optional>
+
+#include "core/Vector.hpp"
+#include "io/Dictionary.hpp"
+
+namespace pfem {
+
+struct RemeshingControls {
+  double alpha = 1.3;
+  double qualityDrop = 0.5;
+  double minQuality = 0.05;
+  double contactDistance = 0.8;
+  int maxStepsBetweenRemeshes = 20;
+  bool remeshEveryStep = false;
+};
+
+struct TimeStepControls {
+  double minDeltaT = 1e-7;
+  double maxIncrease = 1.2;
+};
+
+struct DomainBox {
+  Vector min, max;
+  bool contains(const Vector& x) const {
+    return (x.array() >= min.array()).all() && (x.array() <= max.array()).all();
+  }
+};
+
+struct PfemSolutionControls {
+  RemeshingControls remeshing;
+  TimeStepControls timeStepping;
+  double wallClearance = 0.05;
+  std::optional<DomainBox> domain;
+
+  // Also checks the top-level keys of pfemSolution (those of StepSettings included).
+  static PfemSolutionControls read(const Dictionary& pfemSolution);
+};
+
+}  // namespace pfem

@@ -1,0 +1,276 @@
+#include "solve/PfemStepSolver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+#include "core/InputError.hpp"
+#include "fem/DofNumbering.hpp"
+#include "fem/SystemAssembler.hpp"
+#include "materials/MaterialLaws.hpp"
+#include "solve/FixedPointIteration.hpp"
+#include "solve/LinearSolver.hpp"
+
+namespace pfem {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+constexpr std::uint8_t constraintFlags = NodeFlag::wall | NodeFlag::freeSurface;
+
+// What the numbering and the pattern depend on: the triangles and the constraint flags.
+std::uint64_t connectivityFingerprint(const Nodes& nodes, const std::vector<Triangle>& triangles) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the numbers
+  auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+  mix(nodes.size());
+  mix(triangles.size());
+  for (const Triangle& t : triangles)
+    for (int n : t) mix(static_cast<std::uint64_t>(n));
+  for (std::uint8_t f : nodes.flags) mix(f & constraintFlags);
+  return h;
+}
+
+}  // namespace
+
+struct PfemStepSolver::Impl {
+  StepSettings settings;
+  MaterialLaws laws;
+  std::unique_ptr<LinearSolver> linearSolver;
+  FixedPointIteration fixedPoint;
+
+  // Per connectivity.
+  bool haveConnectivity = false;
+  std::uint64_t fingerprint = 0;
+  fem::DofNumbering dofs;
+  fem::SystemAssembler assembler;
+  bool needsAnalysis = true;
+  std::vector<double> elementDensity, elementViscosity;
+  std::vector<int> lawOfMaterial;  // Nodes::material index -> law index
+
+  // Per step (kept to avoid allocation).
+  std::vector<Vector> positions;
+  Eigen::VectorXd iterate, scale;
+  std::string mapFailure;
+  double assemblySeconds = 0.0, linearSeconds = 0.0;
+
+  Impl(const StepSettings& s, const TransportProperties& transport)
+      : settings(s), laws(transport), linearSolver(makeLinearSolver(s.linearSolver)) {}
+
+  void mapMaterials(const Nodes& nodes) {
+    lawOfMaterial.clear();
+    if (nodes.materialNames.empty()) {  // same order as transportProperties' phases
+      for (std::size_t k = 0; k < laws.size(); ++k) lawOfMaterial.push_back(static_cast<int>(k));
+      return;
+    }
+    for (const std::string& name : nodes.materialNames) {
+      const int law = laws.index(name);
+      if (law < 0) {
+        std::string phases;
+        for (std::size_t k = 0; k < laws.size(); ++k) phases += " " + laws[k].phaseName();
+        throw InputError(SourceLocation{}, "phases",
+                         "the particles' material '" + name +
+                             "' is not a phase of transportProperties (phases:" + phases + ")");
+      }
+      lawOfMaterial.push_back(law);
+    }
+  }
+
+  const ViscosityModel& lawOfNode(const Nodes& nodes, int node) const {
+    const int material = nodes.material[node];
+    if (material < 0 || material >= static_cast<int>(lawOfMaterial.size()))
+      throw std::logic_error("PfemStepSolver: particle " + std::to_string(node) +
+                             " has material index " + std::to_string(material) + " outside [0, " +
+                             std::to_string(lawOfMaterial.size()) + ")");
+    return laws[lawOfMaterial[material]];
+  }
+
+  // rho_e and eta_e: averages over the element's particles (wall nodes carry no material).
+  void computeElementProperties(const Nodes& nodes, const std::vector<Triangle>& triangles) {
+    elementDensity.resize(triangles.size());
+    elementViscosity.resize(triangles.size());
+    for (std::size_t e = 0; e < triangles.size(); ++e) {
+      double rho = 0.0, eta = 0.0;
+      int particles = 0;
+      for (int n : triangles[e]) {
+        if (nodes.isWall(n)) continue;
+        const ViscosityModel& law = lawOfNode(nodes, n);
+        rho += law.density();
+        eta += law.viscosity(0.0, 0.0);  // constant for the linear laws available
+        ++particles;
+      }
+      if (particles == 0)
+        throw std::logic_error("PfemStepSolver: triangle " + std::to_string(e) +
+                               " has wall nodes only");
+      elementDensity[e] = rho / particles;
+      elementViscosity[e] = eta / particles;
+    }
+  }
+
+  void setConnectivity(const Nodes& nodes, const std::vector<Triangle>& triangles) {
+    mapMaterials(nodes);
+    dofs = fem::DofNumbering(nodes, triangles);
+    assembler.buildPattern(dofs, triangles);
+    computeElementProperties(nodes, triangles);
+    needsAnalysis = true;
+    haveConnectivity = true;
+  }
+
+  // Velocity and pressure references of the convergence test (the update is measured as
+  // max(|du|/Uref, |dp|/pref)): Uref = max(|u^n|, sqrt(|b| L)), pref = rho |b| L, with L
+  // the size of the fluid's bounding box. Without body force: L/dt and rho Uref^2.
+  void computeScale(const Nodes& nodes, double dt, const Vector& bodyForce) {
+    Vector low = Vector::Constant(1e300), high = Vector::Constant(-1e300);
+    double maxSpeed = 0.0;
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (!dofs.isActive(n) || nodes.isWall(n)) continue;
+      low = low.cwiseMin(nodes.x[n]);
+      high = high.cwiseMax(nodes.x[n]);
+      maxSpeed = std::max(maxSpeed, nodes.u[n].norm());
+    }
+    const double size = (high - low).maxCoeff();
+    const double g = bodyForce.norm();
+    double velocity = std::max(maxSpeed, std::sqrt(g * size));
+    if (!(velocity > 0)) velocity = size / dt;
+    double pressure = laws.maxDensity() * g * size;
+    if (!(pressure > 0)) pressure = laws.maxDensity() * velocity * velocity;
+    scale.resize(dofs.size());
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+      for (int c = 0; c < fem::dofsPerNode; ++c)
+        if (const int d = dofs.dof(n, c); d >= 0)
+          scale[d] = c == fem::pressureComponent ? 1.0 / pressure : 1.0 / velocity;
+  }
+
+  // G(y): assemble on x^n + dt u(y) and solve.
+  bool evaluate(const Nodes& nodes, double dt, const fem::AssemblyParameters& parameters,
+                Eigen::Ref<const Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> g) {
+    const Clock::time_point start = Clock::now();
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      Vector x = nodes.x[n];
+      for (int i = 0; i < dim; ++i)
+        if (const int d = dofs.dof(n, i); d >= 0) x[i] += dt * y[d];
+      positions[n] = x;
+    }
+    const long inverted =
+        assembler.assemble(positions, nodes.u, elementDensity, elementViscosity, parameters);
+    const Clock::time_point assembled = Clock::now();
+    assemblySeconds += std::chrono::duration<double>(assembled - start).count();
+    if (inverted >= 0) {
+      const Triangle& t = assembler.elements()[inverted];
+      mapFailure = "triangle " + std::to_string(inverted) + " (nodes " + std::to_string(t[0]) +
+                   " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+                   ") is inverted or degenerate at x^n + dt u";
+      return false;
+    }
+    if (needsAnalysis) {
+      // After the first assembly, so that analyses that look at values see real ones.
+      linearSolver->analyzePattern(assembler.matrix());
+      needsAnalysis = false;
+    }
+    const bool factorized = linearSolver->factorize(assembler.matrix());
+    if (factorized) {
+      // Solve into g through a plain vector (g is a view of KINSOL's storage).
+      solution.resize(g.size());
+      linearSolver->solve(assembler.rhs(), solution);
+      g = solution;
+    }
+    linearSeconds += secondsSince(assembled);
+    if (!factorized) {
+      mapFailure = linearSolver->failure();
+      return false;
+    }
+    if (!g.allFinite()) {
+      mapFailure = "the linear solve gave non-finite values";
+      return false;
+    }
+    return true;
+  }
+  Eigen::VectorXd solution;
+};
+
+PfemStepSolver::PfemStepSolver(const StepSettings& settings, const TransportProperties& transport)
+    : impl_(std::make_unique<Impl>(settings, transport)) {}
+
+PfemStepSolver::~PfemStepSolver() = default;
+
+const StepSettings& PfemStepSolver::settings() const { return impl_->settings; }
+
+StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& triangles, double dt,
+                                 const Vector& bodyForce, bool connectivityChanged) {
+  const Clock::time_point start = Clock::now();
+  Impl& m = *impl_;
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw std::invalid_argument("PfemStepSolver::solve: dt must be positive, got " +
+                                std::to_string(dt));
+  nodes.checkConsistent();
+
+  const std::uint64_t fingerprint = connectivityFingerprint(nodes, triangles);
+  if (connectivityChanged || !m.haveConnectivity) {
+    m.setConnectivity(nodes, triangles);
+    m.fingerprint = fingerprint;
+  } else if (fingerprint != m.fingerprint) {
+    throw std::logic_error(
+        "PfemStepSolver::solve: the triangles, node count or wall/free-surface flags changed "
+        "but connectivityChanged is false");
+  }
+
+  StepReport report;
+  report.unknowns = m.dofs.size();
+  m.assemblySeconds = m.linearSeconds = 0.0;
+  m.mapFailure.clear();
+  m.positions.resize(nodes.size());
+
+  // Initial guess: u^n, p^n.
+  m.iterate.resize(m.dofs.size());
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    const auto& d = m.dofs.dofs(n);
+    for (int i = 0; i < dim; ++i)
+      if (d[i] >= 0) m.iterate[d[i]] = nodes.u[n][i];
+    if (d[fem::pressureComponent] >= 0) m.iterate[d[fem::pressureComponent]] = nodes.p[n];
+  }
+  m.computeScale(nodes, dt, bodyForce);
+
+  const fem::AssemblyParameters parameters{dt, bodyForce, m.settings.tauFactor,
+                                           m.settings.includeInertia};
+  const FixedPointIteration::Map map = [&](Eigen::Ref<const Eigen::VectorXd> y,
+                                           Eigen::Ref<Eigen::VectorXd> g) {
+    return m.evaluate(nodes, dt, parameters, y, g);
+  };
+  const int depth =
+      m.settings.nonlinearSolver == NonlinearSolverType::anderson ? m.settings.andersonDepth : 0;
+  const FixedPointIteration::Result result =
+      m.fixedPoint.solve(m.iterate, m.scale, map, depth, m.settings.tolerance,
+                         m.settings.maxIterations, &m.mapFailure);
+
+  report.converged = result.converged;
+  report.iterations = result.iterations;
+  report.residual = result.updateNorm;
+  report.failure = result.failure;
+  if (report.converged) {
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      const bool wall = nodes.isWall(n);
+      if (!m.dofs.isActive(n)) {
+        // In no element: a wall node is at rest, a particle flies ballistically.
+        nodes.u[n] = wall ? Vector::Zero() : Vector(nodes.u[n] + dt * bodyForce);
+        nodes.p[n] = 0.0;
+        continue;
+      }
+      const auto& d = m.dofs.dofs(n);
+      for (int i = 0; i < dim; ++i) nodes.u[n][i] = d[i] >= 0 ? m.iterate[d[i]] : 0.0;
+      const int dp = d[fem::pressureComponent];
+      nodes.p[n] = dp >= 0 ? m.iterate[dp] : 0.0;
+    }
+  }
+  report.assemblySeconds = m.assemblySeconds;
+  report.linearSolveSeconds = m.linearSeconds;
+  report.otherSeconds =
+      std::max(0.0, secondsSince(start) - report.assemblySeconds - report.linearSolveSeconds);
+  return report;
+}
+
+}  // namespace pfem

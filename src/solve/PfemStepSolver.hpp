@@ -1,0 +1,61 @@
+#pragma once
+// One PFEM step on a given mesh (DESIGN.md section 5, step 2): backward Euler for
+// (u^{n+1}, p^{n+1}) on the configuration x^{n+1} = x^n + dt u^{n+1}, P1/P1 with PSPG
+// (fem/P1Element.hpp), solved as the fixed point y = G(y), y = (u, p) of all unknowns,
+// where G(y) assembles the monolithic system on x^n + dt u(y) and solves it with a sparse
+// direct solver. KINSOL iterates G (plain or Anderson-accelerated).
+//
+// The caller (the time loop) owns remeshing and particle motion:
+//   StepReport r = solver.solve(state.nodes, state.triangles, dt, b, remeshedSinceLastCall);
+//   if (!r.converged) { halve dt and retry: nodes are untouched }  else move particles.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/CaseState.hpp"
+#include "materials/TransportProperties.hpp"
+#include "solve/StepSettings.hpp"
+
+namespace pfem {
+
+struct StepReport {
+  bool converged = false;
+  int iterations = 0;     // evaluations of G = assemblies = numeric factorizations
+  double residual = 0.0;  // last scaled update max(|du|/Uref, |dp|/pref)
+  double assemblySeconds = 0.0;
+  double linearSolveSeconds = 0.0;  // symbolic analysis (after a remesh), factorizations, solves
+  double otherSeconds = 0.0;        // the rest of solve(): numbering, pattern, KINSOL, copies
+  std::string failure;              // why it did not converge (empty on success)
+  int unknowns = 0;                 // size of the system
+};
+
+class PfemStepSolver {
+ public:
+  // InputError when a phase's transportModel is not available.
+  PfemStepSolver(const StepSettings& settings, const TransportProperties& transport);
+  ~PfemStepSolver();
+  PfemStepSolver(const PfemStepSolver&) = delete;
+  PfemStepSolver& operator=(const PfemStepSolver&) = delete;
+
+  // `nodes` hold x^n, u^n and p^n (the initial guess of the pressure), and the flags the
+  // mesher set for `triangles` (counter-clockwise). On success writes u^{n+1} and p^{n+1}
+  // into nodes.u and nodes.p (not x: the caller moves the particles); particles in no
+  // triangle move ballistically (u += dt b, p = 0); wall nodes get u = 0 (and p = 0 when
+  // in no triangle). On failure (no convergence, an inverted element, a singular matrix)
+  // leaves `nodes` unchanged and says why, so that the caller can retry with a shorter dt.
+  //
+  // connectivityChanged: true after a remesh (or any change of triangles, node count or
+  // wall/free-surface flags): new numbering, sparse pattern and symbolic analysis. False
+  // reuses them and only refactorizes; passing false after such a change is a logic_error.
+  // bodyForce: b = g - a_ground(t), the same everywhere.
+  StepReport solve(Nodes& nodes, const std::vector<Triangle>& triangles, double dt,
+                   const Vector& bodyForce, bool connectivityChanged);
+
+  const StepSettings& settings() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pfem

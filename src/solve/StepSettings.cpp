@@ -1,0 +1,73 @@
+#include "solve/StepSettings.hpp"
+
+#include <cmath>
+
+namespace pfem {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string s;
+  for (const std::string& w : words) s += (s.empty() ? "" : " | ") + w;
+  return s;
+}
+
+// A word from a fixed set; InputError naming the choices (and the nearest one).
+std::string choice(const Dictionary& dict, const std::string& key, const std::string& fallback,
+                   const std::vector<std::string>& allowed) {
+  const Entry* entry = dict.findEntry(key);
+  if (!entry) return fallback;
+  const std::string word = entry->as<std::string>();
+  for (const std::string& a : allowed)
+    if (a == word) return word;
+  std::string message = "unknown " + key + " '" + word + "'; expected one of: " + joined(allowed);
+  if (const std::string nearest = nearestKey(word, allowed); !nearest.empty())
+    message += " (did you mean '" + nearest + "'?)";
+  entry->error(message);
+}
+
+}  // namespace
+
+StepSettings StepSettings::read(const Dictionary& pfemSolution) {
+  StepSettings s;
+  if (const Dictionary* d = pfemSolution.findDict("nonlinear")) {
+    d->checkKeys({"solver", "tolerance", "maxIterations", "andersonDepth"});
+    s.nonlinearSolver = choice(*d, "solver", "anderson", {"fixedPoint", "anderson"}) ==
+                                "fixedPoint"
+                            ? NonlinearSolverType::fixedPoint
+                            : NonlinearSolverType::anderson;
+    s.tolerance = d->getOrDefault<double>("tolerance", s.tolerance);
+    if (!(s.tolerance > 0) || !std::isfinite(s.tolerance))
+      d->error("tolerance", "expected a positive tolerance on the scaled update, found " +
+                                std::to_string(s.tolerance));
+    s.maxIterations = d->getOrDefault<int>("maxIterations", s.maxIterations);
+    if (s.maxIterations < 1)
+      d->error("maxIterations",
+               "expected a whole number >= 1, found " + std::to_string(s.maxIterations));
+    s.andersonDepth = d->getOrDefault<int>("andersonDepth", s.andersonDepth);
+    if (s.andersonDepth < 1)
+      d->error("andersonDepth",
+               "expected a whole number >= 1, found " + std::to_string(s.andersonDepth));
+  }
+  if (const Dictionary* d = pfemSolution.findDict("linear")) {
+    d->checkKeys({"solver"});
+    const std::string name =
+        choice(*d, "solver", std::string(linearSolverName(s.linearSolver)), linearSolverNames());
+    s.linearSolver = *linearSolverFromName(name);
+  }
+  if (const Dictionary* d = pfemSolution.findDict("stabilization")) {
+    d->checkKeys({"tauFactor", "includeInertia"});
+    s.includeInertia = d->getOrDefault<bool>("includeInertia", s.includeInertia);
+    s.tauFactor = d->getOrDefault<double>("tauFactor", s.tauFactor);
+    if (!(s.tauFactor > 0) || !std::isfinite(s.tauFactor))
+      d->error("tauFactor", "expected a positive factor, found " + std::to_string(s.tauFactor));
+    // With the inertia term, tau rho/dt reaches tauFactor/2: at 1 it cancels the
+    // divergence constraint (see fem/P1Element.hpp).
+    if (s.includeInertia && s.tauFactor >= 2)
+      d->error("tauFactor", "expected a factor below 2 with includeInertia yes, found " +
+                                std::to_string(s.tauFactor));
+  }
+  return s;
+}
+
+}  // namespace pfem

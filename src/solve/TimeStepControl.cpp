@@ -1,0 +1,86 @@
+#include "solve/TimeStepControl.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pfem {
+
+double courantNumber(const Nodes& nodes, double dt) {
+  double co = 0.0;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (!nodes.isWall(i)) co = std::max(co, nodes.u[i].norm() * dt / nodes.h[i]);
+  return co;
+}
+
+namespace {
+// Relative tolerance for "this time is that write time": far below any step size.
+constexpr double timeTolerance = 1e-9;
+
+bool reached(double time, double target, double interval) {
+  return time >= target - timeTolerance * interval;
+}
+}  // namespace
+
+WriteSchedule::WriteSchedule(const ControlDict& control, double startTime,
+                             std::int64_t /*startIndex*/)
+    : control_(control) {
+  const double w = control.writeInterval;
+  // The first multiple of writeInterval strictly after the start time.
+  double k = std::floor(startTime / w + timeTolerance) + 1.0;
+  nextTime_ = k * w;
+}
+
+bool WriteSchedule::stepEnded(double time, std::int64_t timeIndex) {
+  if (control_.writeControl == WriteControl::timeStep)
+    return timeIndex % std::int64_t(std::llround(control_.writeInterval)) == 0;
+  if (!reached(time, nextTime_, control_.writeInterval)) return false;
+  const double w = control_.writeInterval;
+  nextTime_ = (std::floor(time / w + timeTolerance) + 1.0) * w;
+  return true;
+}
+
+TimeStepControl::TimeStepControl(const ControlDict& control, const TimeStepControls& limits,
+                                 double previousDeltaT)
+    : control_(control), limits_(limits), previous_(previousDeltaT) {}
+
+double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSchedule& writes) {
+  double dt = control_.deltaT;
+  if (control_.adjustTimeStep) {
+    double courantLimit = control_.maxDeltaT;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const double speed = nodes.u[i].norm();
+      if (!nodes.isWall(i) && speed > 0)
+        courantLimit = std::min(courantLimit, control_.maxCo * nodes.h[i] / speed);
+    }
+    dt = std::min(courantLimit, control_.maxDeltaT);
+    if (previous_ > 0) dt = std::min(dt, limits_.maxIncrease * previous_);
+    else dt = std::min(dt, control_.deltaT);  // a fresh start begins with deltaT
+  }
+  unclipped_ = dt;
+  previous_ = dt;
+  auto landOn = [&](double target) {
+    const double remaining = target - time;
+    if (remaining <= 0 || landing_ >= 0) return;  // an earlier target already decided
+    if (dt >= remaining * (1 - timeTolerance) || remaining - dt < 0.01 * dt) {
+      dt = remaining;
+      landing_ = target;
+    }
+    // Two nearly equal steps rather than one full step and a sliver.
+    else if (remaining < 2 * dt) dt = 0.5 * remaining;
+  };
+  landing_ = -1.0;
+  if (writes.adjustsSteps()) landOn(writes.nextWriteTime());
+  landOn(control_.endTime);
+  current_ = dt;
+  return dt;
+}
+
+bool TimeStepControl::halve() {
+  current_ *= 0.5;
+  landing_ = -1.0;
+  unclipped_ = current_;
+  previous_ = current_;
+  return current_ >= limits_.minDeltaT;
+}
+
+}  // namespace pfem

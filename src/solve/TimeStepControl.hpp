@@ -1,0 +1,63 @@
+#pragma once
+// Time step size (DESIGN.md section 5, step 4) and write times.
+#include <cstdint>
+
+#include "core/Nodes.hpp"
+#include "io/Time.hpp"
+#include "solve/PfemSolutionControls.hpp"
+
+namespace pfem {
+
+// Courant number of a step: max over particles of |u| dt / h.
+double courantNumber(const Nodes& nodes, double dt);
+
+// When to write: writeControl timeStep (every writeInterval steps), runTime (at the first
+// step ending at or after each multiple of writeInterval) or adjustableRunTime (steps are
+// shortened to end exactly on those multiples).
+class WriteSchedule {
+ public:
+  WriteSchedule(const ControlDict& control, double startTime, std::int64_t startIndex);
+  // The next write time after `time` (multiples of writeInterval), for the run-time modes.
+  double nextWriteTime() const { return nextTime_; }
+  // Called after each step; true if this step's end is a write time (it then advances).
+  bool stepEnded(double time, std::int64_t timeIndex);
+  bool adjustsSteps() const { return control_.writeControl == WriteControl::adjustableRunTime; }
+
+ private:
+  const ControlDict& control_;
+  double nextTime_;
+};
+
+class TimeStepControl {
+ public:
+  // previousDeltaT: the last unclipped step of the run being continued (0 at a fresh start).
+  TimeStepControl(const ControlDict& control, const TimeStepControls& limits,
+                  double previousDeltaT);
+
+  // The step to take from `time`: controlDict deltaT when adjustTimeStep is off; otherwise
+  // min(maxCo h/|u|, maxDeltaT, maxIncrease * previous). Then shortened so that the run
+  // lands exactly on endTime and (adjustableRunTime) on the next write time; a step that
+  // would leave a sliver shorter than 1% of itself before such a time is stretched to it.
+  double propose(const Nodes& nodes, double time, const WriteSchedule& writes);
+
+  // The step just failed: halve it. False when the result is below minDeltaT.
+  bool halve();
+
+  double current() const { return current_; }
+  // The time the proposed step ends on exactly (a write or end time), or a negative
+  // number when it ends elsewhere: the caller sets the time to it, free of round-off.
+  double landingTime() const { return landing_; }
+  // The step before clipping to write/end times: saved in time folders for restart.
+  double unclipped() const { return unclipped_; }
+  double minDeltaT() const { return limits_.minDeltaT; }
+
+ private:
+  const ControlDict& control_;
+  TimeStepControls limits_;
+  double previous_;
+  double current_ = 0.0;
+  double unclipped_ = 0.0;
+  double landing_ = -1.0;
+};
+
+}  // namespace pfem

@@ -1,0 +1,45 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "post/VolumeAudit.hpp"
+
+using namespace pfem;
+
+TEST(VolumeAudit, AreaIsSharedByTheParticlesOfEachMaterial) {
+  Nodes n;
+  n.materialNames = {"water", "mud"};
+  n.add(Vector(0, 0), Vector::Zero(), 1, 0, -1, 0, NodeFlag::wall);
+  n.add(Vector(1, 0), Vector::Zero(), 1, 1, 0, -1, 0);
+  n.add(Vector(0, 1), Vector::Zero(), 1, 2, 1, -1, 0);
+  n.add(Vector(1, 1), Vector::Zero(), 1, 3, 1, -1, 0);
+  // (0,1,2): area 1/2, one water and one mud particle (the wall node counts for neither);
+  // (1,3,2): area 1/2, one water and two mud particles.
+  const std::vector<Triangle> t{{0, 1, 2}, {1, 3, 2}};
+  const auto a = materialAreas(n, t);
+  EXPECT_NEAR(a[0], 0.25 + 0.5 / 3, 1e-15);
+  EXPECT_NEAR(a[1], 0.25 + 1.0 / 3, 1e-15);
+  EXPECT_NEAR(a[0] + a[1], 1.0, 1e-15);
+}
+
+TEST(VolumeAudit, DriftIsRelativeToV0AndWrittenAsColumns) {
+  const auto file = std::filesystem::temp_directory_path() / "pfemVolumeAuditTest" / "volume.dat";
+  std::filesystem::remove_all(file.parent_path());
+  VolumeAudit audit(DataFile(file, {}), {"water"}, {2.0});
+  audit.record(0.1, {2.02});
+  audit.record(0.2, {1.99});
+  EXPECT_NEAR(audit.maxDrift(0), 0.01, 1e-14);
+  EXPECT_NEAR(audit.finalDrift(0), -0.005, 1e-14);
+  audit.flush();
+  std::ifstream in(file);
+  std::string header, comment;
+  std::getline(in, comment);
+  std::getline(in, header);
+  EXPECT_EQ(header, "# time V_water drift_water");
+  double t, v, d;
+  in >> t >> v >> d;
+  EXPECT_DOUBLE_EQ(t, 0.1);
+  EXPECT_NEAR(d, 0.01, 1e-9);
+  std::filesystem::remove_all(file.parent_path());
+}
