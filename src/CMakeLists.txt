@@ -21,7 +21,8 @@ target_link_libraries(pfemFoam PUBLIC Eigen3::Eigen)
 target_compile_definitions(pfemFoam PUBLIC PFEM_VERSION="${PROJECT_VERSION}")
 
 pfem_area(core)
-pfem_area(io PRIVATE_LIBS VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+pfem_area(io PRIVATE_LIBS VTK::CommonCore VTK::CommonDataModel VTK::IOXML Boost::program_options)
+target_compile_definitions(pfem_io PRIVATE PFEM_VERSION="${PROJECT_VERSION}")  # Arguments.cpp
 pfem_area(geometry)
 pfem_area(mesh PRIVATE_LIBS CGAL::CGAL)
 pfem_area(materials)

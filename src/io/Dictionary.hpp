@@ -11,6 +11,13 @@
 // regex defined wins); dimensioned entries `mu [1 -1 -1 0 0 0 0] 1e-3;`. Unsupported
 // directives (`#calc`, `#codeStream`, `#eval`, ...) are refused with an InputError.
 //
+// As in OpenFOAM (default `#inputMode merge`): a later `key value;` replaces an earlier
+// one in place; a later `name { ... }` merges into an earlier sub-dictionary `name`; a
+// `$name;` line inside a dictionary merges the sub-dictionary `name` into it
+// (`water { $defaults; rho 1; }`), and `key $name;` makes `key` a copy of it. Macros are
+// expanded while parsing (they see only what was defined above them), so a parsed
+// Dictionary holds no references to its parents and can be copied and moved freely.
+//
 // Every error is an InputError naming file, line, column, the key path ("water/rho"),
 // what was found and what was expected. A missing or unknown key gets the nearest
 // valid one: "did you mean 'writeInterval'?".
@@ -49,12 +56,13 @@ class Entry {
   const std::string& keyPath() const { return keyPath_; }  // "water/rho"
   const SourceLocation& where() const { return where_; }
   bool isDict() const { return dict_ != nullptr; }
-  const Dictionary& dict() const;                 // InputError if not a dictionary
-  const std::vector<ValueItem>& items() const;    // InputError if a dictionary
+  const Dictionary& dict() const;               // InputError if not a dictionary
+  const std::vector<ValueItem>& items() const;  // InputError if a dictionary
 
   // Typed conversion; InputError (with location and what was found) when the entry
   // does not have that form. Supported T: double, int, std::int64_t, bool, std::string
-  // (a word or a quoted string), Vector (a list of `dim` numbers), std::vector<double>,
+  // (a word or a quoted string), Vector (a list of `dim` numbers; in 2D an OpenFOAM-style
+  // `(x y 0)` is accepted, a non-zero z refused), std::vector<double>,
   // std::vector<int>, std::vector<std::string>, std::vector<Vector>,
   // std::vector<std::vector<double>> (a table). A leading dimension set is refused here:
   // read dimensioned scalars with Dictionary::getDimensioned.
@@ -86,9 +94,9 @@ class Dictionary {
   bool found(const std::string& key) const;  // exact key or regex match
   bool isDict(const std::string& key) const;
   const Entry* findEntry(const std::string& key) const;  // nullptr if absent
-  const Entry& entry(const std::string& key) const;       // InputError (did you mean) if absent
+  const Entry& entry(const std::string& key) const;      // InputError (did you mean) if absent
   const Dictionary& subDict(const std::string& key) const;
-  const Dictionary* findDict(const std::string& key) const;
+  const Dictionary* findDict(const std::string& key) const;  // nullptr if absent
   std::vector<std::string> keys() const;  // exact keys in file order (FoamFile excluded)
 
   template <class T>
@@ -120,7 +128,6 @@ class Dictionary {
   std::string keyPath_;
   SourceLocation where_;
   std::vector<Entry> entries_;  // in file order; a later duplicate key replaces the earlier
-  const Dictionary* parent_ = nullptr;
 };
 
 // The valid key closest to `key` by edit distance, or "" if none is reasonably close.
