@@ -1,0 +1,174 @@
+// blockPfemMesh: turns system/blockPfemMeshDict (walls and bodies) into the case's
+// initial state 0/: wall nodes, particles on a lattice, and their alpha-shape mesh
+// (DESIGN.md sections 2, 3 and 5). Everything is read and checked before anything is
+// written, so bad input never touches an existing 0/.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "core/Stopwatch.hpp"
+#include "geometry/Scene.hpp"
+#include "io/Arguments.hpp"
+#include "io/CaseFiles.hpp"
+#include "io/Dictionary.hpp"
+#include "io/TimeNames.hpp"
+#include "materials/TransportProperties.hpp"
+#include "mesh/AlphaShapeMesher.hpp"
+#include "post/VolumeAudit.hpp"
+
+namespace fs = std::filesystem;
+using namespace pfem;
+
+namespace {
+
+struct Alpha {
+  double value = 1.3;
+  std::string source = "default";
+};
+
+// The initial mesh uses the solver's alpha, so that the solver's first remesh does not
+// change the mesh it starts from: system/pfemSolution remeshing/alpha if given, else
+// blockPfemMeshDict's alpha, else 1.3. Only that one key of pfemSolution is read here;
+// the solver checks the rest of it.
+Alpha initialAlpha(const fs::path& caseDir, const Scene& scene) {
+  Alpha alpha;
+  if (scene.alpha) alpha = {*scene.alpha, "system/blockPfemMeshDict alpha"};
+  const fs::path solution = caseDir / "system" / "pfemSolution";
+  if (!fs::exists(solution)) return alpha;
+  const Dictionary dict = Dictionary::fromFile(solution);
+  const Dictionary* remeshing = dict.findDict("remeshing");
+  if (!remeshing || !remeshing->found("alpha")) return alpha;
+  const double value = remeshing->get<double>("alpha");
+  if (!(value > 0.0)) remeshing->error("alpha", "alpha must be > 0 (typically 1.2-1.4)");
+  return {value, "system/pfemSolution remeshing/alpha"};
+}
+
+std::string fixed(double value, int precision = 6) {
+  std::ostringstream s;
+  s << std::setprecision(precision) << value;
+  return s.str();
+}
+
+void printSummary(const Scene& scene, const TransportProperties& transport,
+                  const PlacedNodes& placed, const CaseState& state,
+                  const MeshingStatistics& meshing, const Alpha& alpha) {
+  std::cout << "\nWalls (patches):\n";
+  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+    const Wall& wall = scene.walls[w];
+    std::cout << "    " << std::left << std::setw(20) << wall.name << std::setw(6)
+              << patchTypeName(wall.condition.type) << " h " << std::setw(12) << fixed(wall.spacing)
+              << std::right << std::setw(9) << placed.wallNodesPerPatch[w] << " wall nodes\n";
+  }
+  std::cout << "\nBodies:\n";
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+    const Body& body = scene.bodies[b];
+    std::cout << "    " << std::left << std::setw(20) << body.name << std::setw(14) << body.material
+              << " h " << std::setw(12) << fixed(body.spacing) << std::right << std::setw(9)
+              << placed.particlesPerBody[b] << " particles\n";
+  }
+
+  std::cout << "\nMesh: alpha " << alpha.value << " (" << alpha.source << ")\n"
+            << "    Delaunay triangles     " << meshing.delaunayTriangles << "\n"
+            << "    kept triangles         " << meshing.keptTriangles << "\n"
+            << "    free-surface particles " << meshing.freeSurfaceNodes << "\n"
+            << "    isolated particles     " << meshing.isolatedParticles << "\n";
+
+  // Meshed against geometric area: the alpha shape of a lattice covers the body (see
+  // fillWithLattice), up to half cells where a free side meets a wall.
+  const std::vector<double> meshed = materialAreas(state.nodes, state.triangles);
+  std::vector<double> geometric(transport.materials.size(), 0.0);
+  for (const Body& body : scene.bodies) geometric[body.materialIndex] += body.area();
+  std::cout << "\nArea per material [m^2]:\n    " << std::left << std::setw(20) << "material"
+            << std::setw(16) << "meshed" << std::setw(16) << "geometric"
+            << "meshed/geometric\n";
+  for (std::size_t m = 0; m < transport.materials.size(); ++m) {
+    if (geometric[m] == 0.0 && meshed[m] == 0.0) continue;  // a phase no body uses
+    std::cout << "    " << std::setw(20) << transport.materials[m].name << std::setw(16)
+              << fixed(meshed[m], 8) << std::setw(16) << fixed(geometric[m], 8)
+              << (geometric[m] > 0.0 ? fixed(meshed[m] / geometric[m], 6) : "-") << "\n";
+  }
+  std::cout << std::right;
+  for (std::size_t m = 0; m < transport.materials.size(); ++m)
+    if (geometric[m] > 0.0 && std::abs(meshed[m] / geometric[m] - 1.0) > 0.01)
+      std::cout << "Warning: the mesh of '" << transport.materials[m].name << "' covers "
+                << fixed(meshed[m] / geometric[m], 4)
+                << " of its bodies' area: a lattice follows a slanted or curved side only to "
+                   "within h, and the sides of a box should be multiples of its h\n";
+  std::size_t wallNodes = 0;
+  for (std::size_t n : placed.wallNodesPerPatch) wallNodes += n;
+  std::cout << "\nNodes: " << state.nodes.size() << " (" << wallNodes << " wall nodes, "
+            << state.nodes.size() - wallNodes << " particles), " << state.triangles.size()
+            << " triangles, " << state.wallSegments.size() << " wall segments\n";
+}
+
+int blockPfemMesh(int argc, char** argv) {
+  const Stopwatch clock;
+  Arguments arguments("blockPfemMesh",
+                      "Fills the bodies of system/blockPfemMeshDict with particles, discretizes "
+                      "its walls, meshes them and writes the initial time folder 0/.");
+  arguments.addFlag("overwrite", "replace an existing 0/ folder");
+  arguments.parse(argc, argv);
+  const fs::path caseDir = arguments.caseDir();
+  const bool overwrite = arguments.flag("overwrite");
+  std::cout << "blockPfemMesh (pfemFoam " << PFEM_VERSION
+            << ")\nCase: " << fs::weakly_canonical(fs::absolute(caseDir)).string() << "\n\n";
+
+  // 1. Read and check the input, all of it, before anything is written.
+  std::cout << "Reading constant/transportProperties\n";
+  const TransportProperties transport =
+      TransportProperties::read(Dictionary::fromFile(caseDir / "constant" / "transportProperties"));
+  std::cout << "Reading system/blockPfemMeshDict\n";
+  const Dictionary meshDict = Dictionary::fromFile(caseDir / "system" / "blockPfemMeshDict");
+  const Scene scene = Scene::read(meshDict, transport.names());
+  scene.checkArrangement();
+  const Alpha alpha = initialAlpha(caseDir, scene);
+  const double readSeconds = clock.seconds();
+
+  const fs::path zero = caseDir / timeName(0.0);
+  if (fs::exists(zero) && !overwrite)
+    throw InputError("the initial time folder " + zero.string() +
+                     " exists already; run with -overwrite to replace it");
+
+  // 2. Wall nodes, then particles (one lattice per body).
+  CaseState state;
+  const PlacedNodes placed = placeNodes(scene, transport.names(), state);
+  bool elastic = false;
+  for (const Body& body : scene.bodies)
+    elastic = elastic || transport.materials[body.materialIndex].shearModulus.has_value();
+  if (elastic) state.nodes.elasticStress.assign(state.nodes.size(), {0.0, 0.0, 0.0});
+  const double placeSeconds = clock.seconds();
+
+  // 3. The initial mesh.
+  const MeshingStatistics meshing =
+      AlphaShapeMesher(alpha.value).mesh(state.nodes, state.triangles);
+  const double meshSeconds = clock.seconds();
+
+  // 4. Write 0/ (atomically) and the case's .pvd.
+  printSummary(scene, transport, placed, state, meshing, alpha);
+  const fs::path written = writeTimeFolder(caseDir, timeName(0.0), state, overwrite);
+  const fs::path pvd = writePvd(caseDir);
+  std::cout << "\nWrote " << written.string() << " and " << pvd.string() << "\n";
+  std::size_t laterTimes = 0;
+  for (const TimeFolder& folder : listTimeFolders(caseDir)) laterTimes += folder.value > 0.0;
+  if (laterTimes > 0)
+    std::cout << "Note: " << laterTimes
+              << " later time folder(s) from an earlier run remain; they do not follow from "
+                 "this 0/ (cleanCase removes them)\n";
+  const double totalSeconds = clock.seconds();
+  std::cout << "Wall time " << fixed(totalSeconds, 3) << " s (read and check "
+            << fixed(readSeconds, 3) << " s, particles " << fixed(placeSeconds - readSeconds, 3)
+            << " s, mesh " << fixed(meshSeconds - placeSeconds, 3) << " s, write "
+            << fixed(totalSeconds - meshSeconds, 3) << " s)\nEnd\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return runApplication("blockPfemMesh", [&] { return blockPfemMesh(argc, argv); });
+}

@@ -1,0 +1,68 @@
+// setBoundaryFlags lives apart from the CGAL translation unit so that it (and whoever
+// edits it) compiles in a second, not twelve.
+#include <algorithm>
+
+#include "mesh/AlphaShapeMesher.hpp"
+
+namespace pfem {
+
+void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles) {
+  const std::size_t n = nodes.size();
+  constexpr std::uint8_t meshFlags =
+      NodeFlag::freeSurface | NodeFlag::isolated | NodeFlag::interface;
+
+  // Node -> triangle incidence in compressed rows: two passes over the triangles, no
+  // per-node containers.
+  std::vector<int> start(n + 1, 0);
+  for (const Triangle& t : triangles)
+    for (int v : t) ++start[v + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<int> incident(start[n]);
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      for (int v : triangles[t]) incident[fill[v]++] = int(t);
+  }
+
+  // The triangles are counter-clockwise, so an edge shared by two triangles runs i -> j
+  // in one and j -> i in the other. Around node i, each triangle (i, next, previous)
+  // holds the edges i -> next and previous -> i; the edge to `next` is shared iff `next`
+  // is the `previous` of another triangle of i. No sorting, no per-node containers.
+  std::vector<int> nexts, previouses;
+  nexts.reserve(32);
+  previouses.reserve(32);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint8_t flags = std::uint8_t(nodes.flags[i] & ~meshFlags);
+    if (nodes.isWall(i)) {
+      nodes.flags[i] = flags;
+      continue;
+    }
+    if (start[i] == start[i + 1]) {
+      nodes.flags[i] = std::uint8_t(flags | NodeFlag::isolated);
+      continue;
+    }
+    nexts.clear();
+    previouses.clear();
+    bool otherMaterial = false;
+    for (int k = start[i]; k < start[i + 1]; ++k) {
+      const Triangle& t = triangles[incident[k]];
+      const int r = t[0] == int(i) ? 0 : (t[1] == int(i) ? 1 : 2);
+      const int next = t[(r + 1) % 3], previous = t[(r + 2) % 3];
+      nexts.push_back(next);
+      previouses.push_back(previous);
+      for (int v : {next, previous})
+        if (!nodes.isWall(v) && nodes.material[v] != nodes.material[i]) otherMaterial = true;
+    }
+    bool onBoundary = false;
+    for (int next : nexts)
+      if (std::find(previouses.begin(), previouses.end(), next) == previouses.end()) {
+        onBoundary = true;
+        break;
+      }
+    if (onBoundary) flags |= NodeFlag::freeSurface;
+    if (otherMaterial) flags |= NodeFlag::interface;
+    nodes.flags[i] = flags;
+  }
+}
+
+}  // namespace pfem

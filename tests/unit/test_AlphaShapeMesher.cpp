@@ -1,0 +1,248 @@
+// The alpha-shape mesher (src/mesh): Delaunay + circumradius test + boundary flags.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "mesh/AlphaShapeMesher.hpp"
+
+using namespace pfem;
+
+namespace {
+
+void addParticle(Nodes& nodes, const Vector& x, double h, int material = 0) {
+  nodes.add(x, Vector::Zero(), h, std::int64_t(nodes.size()), material, -1, 0);
+}
+
+void addWallNode(Nodes& nodes, const Vector& x, double h) {
+  nodes.add(x, Vector::Zero(), h, std::int64_t(nodes.size()), -1, 0, NodeFlag::wall);
+}
+
+// m x m particles at spacing h, from the origin.
+Nodes squareLattice(int m, double h) {
+  Nodes nodes;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) addParticle(nodes, {i * h, j * h}, h);
+  return nodes;
+}
+
+double signedTriangleArea(const Nodes& nodes, const Triangle& t) {
+  const Vector ab = nodes.x[t[1]] - nodes.x[t[0]], ac = nodes.x[t[2]] - nodes.x[t[0]];
+  return 0.5 * (ab.x() * ac.y() - ab.y() * ac.x());
+}
+
+// Vertices of the convex hull (Andrew's monotone chain), collinear points excluded.
+std::set<int> convexHull(const std::vector<Vector>& points) {
+  std::vector<int> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int i, int j) {
+    return points[i].x() < points[j].x() ||
+           (points[i].x() == points[j].x() && points[i].y() < points[j].y());
+  });
+  auto turn = [&](int o, int a, int b) {
+    const Vector oa = points[a] - points[o], ob = points[b] - points[o];
+    return oa.x() * ob.y() - oa.y() * ob.x();
+  };
+  std::vector<int> hull(2 * order.size());
+  std::size_t k = 0;
+  for (int i : order) {
+    while (k >= 2 && turn(hull[k - 2], hull[k - 1], i) <= 0) --k;
+    hull[k++] = i;
+  }
+  for (std::size_t n = order.size() - 1, lower = k + 1; n-- > 0;) {
+    const int i = order[n];
+    while (k >= lower && turn(hull[k - 2], hull[k - 1], i) <= 0) --k;
+    hull[k++] = i;
+  }
+  return std::set<int>(hull.begin(), hull.begin() + long(k) - 1);
+}
+
+}  // namespace
+
+TEST(AlphaShapeMesher, SquareLatticeGivesTwoTrianglesPerCellAndTheFullArea) {
+  const int m = 11;
+  const double h = 0.1;
+  Nodes nodes = squareLattice(m, h);
+  std::vector<Triangle> triangles;
+  const MeshingStatistics statistics = AlphaShapeMesher(1.3).mesh(nodes, triangles);
+
+  // Each cell's triangles have circumradius h / sqrt(2) < 1.3 h: all kept.
+  ASSERT_EQ(triangles.size(), std::size_t(2 * (m - 1) * (m - 1)));
+  EXPECT_EQ(statistics.keptTriangles, triangles.size());
+  EXPECT_EQ(statistics.delaunayTriangles, triangles.size());
+  double area = 0.0;
+  for (const Triangle& t : triangles) {
+    const double a = signedTriangleArea(nodes, t);
+    EXPECT_NEAR(a, 0.5 * h * h, 1e-15);  // counter-clockwise, half a cell
+    area += a;
+  }
+  EXPECT_NEAR(area, (m - 1) * h * (m - 1) * h, 1e-12);
+
+  // Free surface: exactly the nodes on the square's sides.
+  std::size_t onSides = 0;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const int col = int(i) % m, row = int(i) / m;
+    const bool side = col == 0 || row == 0 || col == m - 1 || row == m - 1;
+    onSides += side;
+    EXPECT_EQ(bool(nodes.flags[i] & NodeFlag::freeSurface), side) << "node " << i;
+    EXPECT_FALSE(nodes.flags[i] & NodeFlag::isolated);
+    EXPECT_FALSE(nodes.flags[i] & NodeFlag::interface);
+  }
+  EXPECT_EQ(statistics.freeSurfaceNodes, onSides);
+  EXPECT_EQ(statistics.isolatedParticles, 0u);
+}
+
+TEST(AlphaShapeMesher, HugeAlphaKeepsTheWholeDelaunayTriangulation) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(0.0, 1.0);
+  Nodes nodes;
+  const std::size_t n = 500;
+  for (std::size_t i = 0; i < n; ++i)
+    addParticle(nodes, {coordinate(random), coordinate(random)}, 0.05);
+  std::vector<Triangle> triangles;
+  const MeshingStatistics statistics = AlphaShapeMesher(1e9).mesh(nodes, triangles);
+
+  // Euler: a triangulation of n points in general position with b of them on the hull
+  // has 2n - 2 - b triangles.
+  const std::set<int> hull = convexHull(nodes.x);
+  EXPECT_EQ(triangles.size(), 2 * n - 2 - hull.size());
+  EXPECT_EQ(statistics.delaunayTriangles, triangles.size());
+  for (const Triangle& t : triangles) EXPECT_GT(signedTriangleArea(nodes, t), 0.0);
+  // The mesh's boundary is the hull.
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_EQ(bool(nodes.flags[i] & NodeFlag::freeSurface), hull.count(int(i)) == 1) << i;
+}
+
+TEST(AlphaShapeMesher, AlphaTestUsesTheMeanSpacingOfTheThreeNodes) {
+  // Equilateral triangle of side 1: circumradius 1/sqrt(3) = 0.577.
+  auto meshed = [](double h0, double h1, double h2) {
+    Nodes nodes;
+    addParticle(nodes, {0, 0}, h0);
+    addParticle(nodes, {1, 0}, h1);
+    addParticle(nodes, {0.5, std::sqrt(0.75)}, h2);
+    std::vector<Triangle> triangles;
+    AlphaShapeMesher(1.3).mesh(nodes, triangles);
+    return triangles.size();
+  };
+  EXPECT_EQ(meshed(0.5, 0.5, 0.5), 1u);  // 1.3 * 0.5 = 0.65 > 0.577
+  EXPECT_EQ(meshed(0.4, 0.4, 0.4), 0u);  // 0.52 < 0.577
+  EXPECT_EQ(meshed(0.4, 0.4, 0.7), 1u);  // mean 0.5
+  EXPECT_EQ(meshed(0.2, 0.2, 0.9), 0u);  // mean 0.433: one large h does not decide
+}
+
+TEST(AlphaShapeMesher, TrianglesOfWallNodesOnlyAreDropped) {
+  // Delaunay of A, B, C (wall) and P: C is inside ABP, so the faces are ABC, BPC, PAC.
+  Nodes nodes;
+  addWallNode(nodes, {0, 0}, 1.0);
+  addWallNode(nodes, {1, 0}, 1.0);
+  addWallNode(nodes, {0.5, 0.4}, 1.0);
+  addParticle(nodes, {0.5, 2.0}, 1.0);
+  std::vector<Triangle> triangles;
+  const MeshingStatistics statistics = AlphaShapeMesher(1e9).mesh(nodes, triangles);
+  EXPECT_EQ(statistics.delaunayTriangles, 3u);
+  ASSERT_EQ(triangles.size(), 2u);
+  for (const Triangle& t : triangles) {
+    EXPECT_NE(std::find(t.begin(), t.end(), 3), t.end());  // each has the particle
+    EXPECT_GT(signedTriangleArea(nodes, t), 0.0);
+  }
+  // Wall nodes carry the wall flag only.
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(nodes.flags[i], NodeFlag::wall);
+
+  // Walls alone make no mesh.
+  Nodes walls;
+  for (int i = 0; i < 10; ++i) addWallNode(walls, {std::cos(i * 0.6), std::sin(i * 0.6)}, 1.0);
+  std::vector<Triangle> none;
+  const MeshingStatistics wallOnly = AlphaShapeMesher(1e9).mesh(walls, none);
+  EXPECT_GT(wallOnly.delaunayTriangles, 0u);
+  EXPECT_TRUE(none.empty());
+}
+
+TEST(AlphaShapeMesher, ColumnOnAWallMeshesDownToTheWall) {
+  // A 4 x 4 block of particles one spacing above a wall row: the gap to the wall is
+  // meshed (wall nodes are mesh nodes), and the bottom particles are not free surface.
+  const double h = 0.1;
+  Nodes nodes;
+  for (int i = -2; i <= 6; ++i) addWallNode(nodes, {i * h, 0}, h);
+  for (int j = 1; j <= 4; ++j)
+    for (int i = 0; i < 4; ++i) addParticle(nodes, {i * h, j * h}, h);
+  std::vector<Triangle> triangles;
+  AlphaShapeMesher(1.3).mesh(nodes, triangles);
+  double area = 0.0;
+  for (const Triangle& t : triangles) area += signedTriangleArea(nodes, t);
+  // 3 x 4 cells above the wall, plus the half cell at the foot of the right side
+  // (wall (3h,0), (4h,0), particle (3h,h)); the left side meets the wall row the same way.
+  EXPECT_NEAR(area, 12 * h * h + 2 * 0.5 * h * h, 1e-12);
+  for (std::size_t i = 9; i < 13; ++i) {  // the bottom row of particles
+    const bool corner = i == 9 || i == 12;
+    EXPECT_EQ(bool(nodes.flags[i] & NodeFlag::freeSurface), corner) << i;
+  }
+}
+
+TEST(AlphaShapeMesher, IsolatedParticleIsDetected) {
+  const double h = 0.1;
+  Nodes nodes = squareLattice(5, h);
+  addParticle(nodes, {2.0, 2.0}, h);  // 15 spacings from the block
+  std::vector<Triangle> triangles;
+  const MeshingStatistics statistics = AlphaShapeMesher(1.3).mesh(nodes, triangles);
+  EXPECT_EQ(triangles.size(), 2u * 4u * 4u);
+  EXPECT_EQ(statistics.isolatedParticles, 1u);
+  EXPECT_TRUE(nodes.flags.back() & NodeFlag::isolated);
+  EXPECT_FALSE(nodes.flags.back() & NodeFlag::freeSurface);
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
+    EXPECT_FALSE(nodes.flags[i] & NodeFlag::isolated);
+}
+
+TEST(AlphaShapeMesher, InterfaceFlagsMarkParticlesNextToAnotherMaterial) {
+  const double h = 0.1;
+  const int m = 6;
+  Nodes nodes;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) addParticle(nodes, {i * h, j * h}, h, i < 3 ? 0 : 1);
+  std::vector<Triangle> triangles;
+  AlphaShapeMesher(1.3).mesh(nodes, triangles);
+  // Columns 2 and 3 touch across the material line; the diagonal of a cell can link
+  // column 2 to column 3 only, so no other column is flagged.
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const int col = int(k) % m;
+    EXPECT_EQ(bool(nodes.flags[k] & NodeFlag::interface), col == 2 || col == 3) << k;
+  }
+}
+
+TEST(AlphaShapeMesher, FlagsAreRecomputedNotAccumulated) {
+  const double h = 0.1;
+  Nodes nodes = squareLattice(4, h);
+  for (auto& f : nodes.flags) f = NodeFlag::freeSurface | NodeFlag::isolated | NodeFlag::interface;
+  std::vector<Triangle> triangles;
+  AlphaShapeMesher(1.3).mesh(nodes, triangles);
+  const std::size_t interior = 1 * 4 + 1;  // (1,1)
+  EXPECT_EQ(nodes.flags[interior], 0);
+}
+
+TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursClose) {
+  const int m = 100;
+  const double h = 0.01;
+  std::vector<Vector> points;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) points.emplace_back(i * h, j * h);
+  std::shuffle(points.begin(), points.end(), std::mt19937(3));
+  const std::vector<int> order = spatialOrder(points);
+  ASSERT_EQ(order.size(), points.size());
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(sorted[k], int(k));
+  // Along a Hilbert curve consecutive lattice points are neighbours (h apart), but for
+  // a side that is not a power of two the median cuts add a few longer jumps (mean
+  // 1.2 h measured); in a random order two points are 0.52 of the side apart on average.
+  double shuffled = 0.0, curve = 0.0;
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    shuffled += (points[k] - points[k - 1]).norm();
+    curve += (points[order[k]] - points[order[k - 1]]).norm();
+  }
+  shuffled /= double(points.size() - 1);
+  curve /= double(points.size() - 1);
+  EXPECT_GT(shuffled, 0.3);
+  EXPECT_LT(curve, 1.5 * h);
+}

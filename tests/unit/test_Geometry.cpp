@@ -1,0 +1,437 @@
+// Plane geometry, wall discretization and lattice filling (src/geometry).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "geometry/Body.hpp"
+#include "geometry/Polygon.hpp"
+#include "geometry/Scene.hpp"
+#include "geometry/Wall.hpp"
+#include "io/Dictionary.hpp"
+
+using namespace pfem;
+
+namespace {
+
+// The damBreak column: a = 2.25 in, h = a/16, in a tank 8a long and 3a high.
+const double a = 0.05715;
+const double h = a / 16.0;
+
+Wall makeWall(std::vector<Vector> points, double spacing, bool closed = false) {
+  Wall wall;
+  wall.name = "wall";
+  wall.points = std::move(points);
+  wall.spacing = spacing;
+  wall.closed = closed;
+  return wall;
+}
+
+Polygon box(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+// An L: the unit square without its upper-right quarter (area 3/4).
+const Polygon lShape{{0, 0}, {1, 0}, {1, 0.5}, {0.5, 0.5}, {0.5, 1}, {0, 1}};
+
+double minimumDistanceToSegments(const Vector& p, const std::vector<LineSegment>& segments) {
+  double d = 1e300;
+  for (const auto& s : segments) d = std::min(d, distancePointSegment(p, s[0], s[1]));
+  return d;
+}
+
+}  // namespace
+
+TEST(Polygon, AreaIsSignedByOrientation) {
+  EXPECT_DOUBLE_EQ(signedArea(lShape), 0.75);
+  Polygon reversed(lShape.rbegin(), lShape.rend());
+  EXPECT_DOUBLE_EQ(signedArea(reversed), -0.75);
+  EXPECT_DOUBLE_EQ(polygonArea(reversed), 0.75);
+}
+
+TEST(Polygon, DistancePointSegment) {
+  const Vector p0(0, 0), p1(2, 0);
+  EXPECT_DOUBLE_EQ(distancePointSegment({1, 3}, p0, p1), 3.0);             // foot inside
+  EXPECT_DOUBLE_EQ(distancePointSegment({5, 4}, p0, p1), 5.0);             // beyond the end: 3-4-5
+  EXPECT_DOUBLE_EQ(distancePointSegment({-1, 0}, p0, p1), 1.0);            // on the line, before it
+  EXPECT_DOUBLE_EQ(distancePointSegment({1, 1}, p0, p0), std::sqrt(2.0));  // degenerate
+}
+
+TEST(Polygon, SegmentIntersection) {
+  EXPECT_TRUE(segmentsIntersect({0, 0}, {1, 1}, {0, 1}, {1, 0}));       // crossing
+  EXPECT_TRUE(segmentsIntersect({0, 0}, {1, 0}, {1, 0}, {1, 1}));       // shared end
+  EXPECT_TRUE(segmentsIntersect({0, 0}, {1, 0}, {0.5, 0}, {0.5, 1}));   // T junction
+  EXPECT_TRUE(segmentsIntersect({0, 0}, {2, 0}, {1, 0}, {3, 0}));       // collinear overlap
+  EXPECT_FALSE(segmentsIntersect({0, 0}, {1, 0}, {2, 0}, {3, 0}));      // collinear apart
+  EXPECT_FALSE(segmentsIntersect({0, 0}, {1, 0}, {0, 1}, {1, 1}));      // parallel
+  EXPECT_FALSE(segmentsIntersect({0, 0}, {1, 1}, {2, 0}, {1.6, 0.6}));  // would meet if longer
+}
+
+TEST(Polygon, PointLocationInANonConvexPolygon) {
+  const double tolerance = 1e-12;
+  EXPECT_EQ(locatePoint({0.25, 0.25}, lShape, tolerance), PointLocation::inside);
+  EXPECT_EQ(locatePoint({0.25, 0.75}, lShape, tolerance), PointLocation::inside);
+  EXPECT_EQ(locatePoint({0.75, 0.75}, lShape, tolerance), PointLocation::outside);  // the notch
+  EXPECT_EQ(locatePoint({1.5, 0.25}, lShape, tolerance), PointLocation::outside);
+  EXPECT_EQ(locatePoint({0.75, 0.5}, lShape, tolerance), PointLocation::boundary);
+  EXPECT_EQ(locatePoint({0, 0}, lShape, tolerance), PointLocation::boundary);  // a corner
+  // The answer does not depend on the orientation of the vertex list.
+  const Polygon reversed(lShape.rbegin(), lShape.rend());
+  EXPECT_EQ(locatePoint({0.25, 0.75}, reversed, tolerance), PointLocation::inside);
+  EXPECT_EQ(locatePoint({0.75, 0.75}, reversed, tolerance), PointLocation::outside);
+  // Within the tolerance of an edge counts as on it.
+  EXPECT_EQ(locatePoint({0.5, 1e-9}, lShape, 1e-8), PointLocation::boundary);
+  EXPECT_EQ(locatePoint({0.5, 1e-9}, lShape, 1e-10), PointLocation::inside);
+}
+
+TEST(Polygon, SelfIntersection) {
+  EXPECT_FALSE(findSelfIntersection(lShape));
+  EXPECT_FALSE(findSelfIntersection({{0, 0}, {1, 0}, {0, 1}}));
+  // A bow tie: edges 0 and 2 cross.
+  const auto bowTie = findSelfIntersection({{0, 0}, {1, 1}, {1, 0}, {0, 1}});
+  ASSERT_TRUE(bowTie);
+  EXPECT_EQ(*bowTie, std::make_pair(0, 2));
+  // An edge that folds back along its neighbour.
+  const auto fold = findSelfIntersection({{0, 0}, {1, 0}, {0.5, 0}, {0.5, 1}});
+  ASSERT_TRUE(fold);
+  EXPECT_EQ(*fold, std::make_pair(0, 1));
+  // A vertex touching a non-neighbouring edge.
+  EXPECT_TRUE(findSelfIntersection({{0, 0}, {2, 0}, {2, 2}, {1, 0}, {0, 2}}));
+  // A repeated point is a zero-length edge, reported as (i, i).
+  const auto repeated = findSelfIntersection({{0, 0}, {1, 0}, {1, 0}, {0, 1}});
+  ASSERT_TRUE(repeated);
+  EXPECT_EQ(*repeated, std::make_pair(1, 1));
+}
+
+TEST(Polygon, TriangulationCoversTheArea) {
+  // A star with 7 points (strongly non-convex), both orientations, and the L.
+  Polygon star;
+  for (int k = 0; k < 14; ++k) {
+    const double radius = k % 2 ? 0.4 : 1.0, angle = 2 * M_PI * k / 14;
+    star.emplace_back(radius * std::cos(angle), radius * std::sin(angle));
+  }
+  for (const Polygon& polygon : {lShape, star, Polygon(star.rbegin(), star.rend())}) {
+    const auto triangles = triangulatePolygon(polygon);
+    EXPECT_EQ(triangles.size(), polygon.size() - 2);
+    double sum = 0.0;
+    for (const auto& t : triangles) {
+      const double twiceArea = cross(t[1] - t[0], t[2] - t[0]);
+      EXPECT_GT(twiceArea, 0.0);  // counter-clockwise
+      sum += 0.5 * twiceArea;
+      // Each triangle lies inside the polygon: its centroid does.
+      EXPECT_EQ(locatePoint((t[0] + t[1] + t[2]) / 3.0, polygon, 1e-12), PointLocation::inside);
+    }
+    EXPECT_NEAR(sum, polygonArea(polygon), 1e-12);
+  }
+}
+
+TEST(Polygon, InteriorOverlap) {
+  const double tolerance = 1e-9;
+  const Polygon unit = box(0, 0, 1, 1);
+  EXPECT_FALSE(interiorsOverlap(unit, box(1, 0, 2, 1), tolerance));  // side by side
+  EXPECT_FALSE(interiorsOverlap(unit, box(1, 1, 2, 2), tolerance));  // corner to corner
+  EXPECT_FALSE(interiorsOverlap(unit, box(3, 3, 4, 4), tolerance));  // far apart
+  EXPECT_TRUE(interiorsOverlap(unit, box(0.9, 0, 2, 1), tolerance));
+  EXPECT_TRUE(interiorsOverlap(unit, box(0.2, 0.2, 0.4, 0.4), tolerance));  // contained
+  EXPECT_TRUE(interiorsOverlap(unit, unit, tolerance));                     // identical
+  // A box in the notch of the L touches it along two sides but shares no area.
+  EXPECT_FALSE(interiorsOverlap(lShape, box(0.5, 0.5, 1, 1), tolerance));
+  EXPECT_TRUE(interiorsOverlap(lShape, box(0.4, 0.4, 1, 1), tolerance));
+  // Penetration below the tolerance counts as touching.
+  EXPECT_FALSE(interiorsOverlap(unit, box(1 - 1e-12, 0, 2, 1), tolerance));
+}
+
+TEST(Polygon, SegmentThroughInterior) {
+  const double tolerance = 1e-9;
+  const Polygon unit = box(0, 0, 1, 1);
+  EXPECT_FALSE(segmentCrossesInterior({-1, 0}, {2, 0}, unit, tolerance));        // along the bottom
+  EXPECT_FALSE(segmentCrossesInterior({0, -1}, {0, 2}, unit, tolerance));        // along a side
+  EXPECT_FALSE(segmentCrossesInterior({1, 1}, {2, 3}, unit, tolerance));         // touches a corner
+  EXPECT_FALSE(segmentCrossesInterior({2, 0}, {2, 1}, unit, tolerance));         // outside
+  EXPECT_TRUE(segmentCrossesInterior({-1, 0.5}, {2, 0.5}, unit, tolerance));     // right through
+  EXPECT_TRUE(segmentCrossesInterior({0.5, 0.5}, {2, 0.5}, unit, tolerance));    // starts inside
+  EXPECT_TRUE(segmentCrossesInterior({0.2, 0.2}, {0.4, 0.3}, unit, tolerance));  // all inside
+  // Along a diagonal: the interior, although the segment touches only corners.
+  EXPECT_TRUE(segmentCrossesInterior({0, 0}, {1, 1}, unit, tolerance));
+  // Across the notch of the L, from one of its reflex sides to the other: outside.
+  EXPECT_FALSE(segmentCrossesInterior({0.5, 1}, {1, 0.5}, lShape, tolerance));
+  EXPECT_TRUE(segmentCrossesInterior({0.25, 1}, {1, 0.25}, lShape, tolerance));
+}
+
+TEST(Wall, DiscretizationCountsAndSpacing) {
+  // The damBreak tank: left (3a), bottom (8a), right (3a); lengths are multiples of h
+  // only up to rounding, which must not add a part.
+  const Wall tank = makeWall({{0, 3 * a}, {0, 0}, {8 * a, 0}, {8 * a, 3 * a}}, h);
+  const WallDiscretization d = discretizeWall(tank);
+  ASSERT_EQ(d.nodes.size(), std::size_t(48 + 128 + 48 + 1));
+  ASSERT_EQ(d.segments.size(), d.nodes.size() - 1);
+  for (const auto& s : d.segments) EXPECT_NEAR((d.nodes[s[1]] - d.nodes[s[0]]).norm(), h, 1e-12);
+  // Corners are nodes.
+  EXPECT_EQ(d.nodes[0], Vector(0, 3 * a));
+  EXPECT_EQ(d.nodes[48], Vector(0, 0));
+  EXPECT_EQ(d.nodes[48 + 128], Vector(8 * a, 0));
+  EXPECT_EQ(d.nodes.back(), Vector(8 * a, 3 * a));
+}
+
+TEST(Wall, PartsAreEqualAndNoLongerThanTheSpacing) {
+  // 0.13 / 0.05 = 2.6: three equal parts of 0.04333.
+  const WallDiscretization d = discretizeWall(makeWall({{0, 0}, {0.13, 0}}, 0.05));
+  ASSERT_EQ(d.nodes.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(d.nodes[k].x(), 0.13 * k / 3.0, 1e-15);
+}
+
+TEST(Wall, ClosedPolylineDoesNotRepeatItsStart) {
+  const WallDiscretization d = discretizeWall(makeWall(box(0, 0, 1, 1), 0.25, true));
+  ASSERT_EQ(d.nodes.size(), 16u);
+  ASSERT_EQ(d.segments.size(), 16u);
+  EXPECT_EQ(d.segments.back()[1], 0);  // closes on the first node
+  for (std::size_t i = 0; i < d.nodes.size(); ++i)
+    for (std::size_t j = i + 1; j < d.nodes.size(); ++j)
+      EXPECT_GT((d.nodes[i] - d.nodes[j]).norm(), 0.2);
+}
+
+TEST(Lattice, BoxInAWallCornerGetsExactlyWidthTimesHeightOverHSquared) {
+  const std::vector<LineSegment> walls{{Vector(0, 3 * a), Vector(0, 0)},
+                                       {Vector(0, 0), Vector(8 * a, 0)}};
+  const auto particles = fillWithLattice(box(0, 0, a, 2 * a), h, walls);
+  EXPECT_EQ(particles.size(), std::size_t(16 * 32));
+  for (const Vector& p : particles) {
+    EXPECT_GE(minimumDistanceToSegments(p, walls), h * (1 - 1e-9));  // first row at h
+    EXPECT_LE(p.x(), a * (1 + 1e-12));
+    EXPECT_LE(p.y(), 2 * a * (1 + 1e-12));
+  }
+  // The free sides carry particles (so the mesh covers the box, not a shrunk box).
+  int onRight = 0, onTop = 0;
+  for (const Vector& p : particles) {
+    onRight += std::abs(p.x() - a) < 1e-12;
+    onTop += std::abs(p.y() - 2 * a) < 1e-12;
+  }
+  EXPECT_EQ(onRight, 32);
+  EXPECT_EQ(onTop, 16);
+}
+
+TEST(Lattice, FreeBoxIncludesItsWholeBoundary) {
+  EXPECT_EQ(fillWithLattice(box(0, 0, 1, 1), 0.25, {}).size(), 25u);
+  // Width 1.1 is not a multiple of 0.25: columns at 0 ... 1.0, none beyond the box.
+  EXPECT_EQ(fillWithLattice(box(0, 0, 1.1, 1), 0.25, {}).size(), 25u);
+  // A wall through the middle keeps particles h/2 away: the row on it goes, no other.
+  const std::vector<LineSegment> wall{{Vector(-1, 0.5), Vector(2, 0.5)}};
+  EXPECT_EQ(fillWithLattice(box(0, 0, 1, 1), 0.25, wall).size(), 20u);
+}
+
+TEST(Lattice, PolygonKeepsPointsInsideAndOnItsBoundary) {
+  // Right triangle with legs 1, h = 0.25: the points with i + j <= 4.
+  EXPECT_EQ(fillWithLattice({{0, 0}, {1, 0}, {0, 1}}, 0.25, {}).size(), 15u);
+  // The L, h = 0.25: 25 points of the unit square minus the 4 strictly in the notch.
+  EXPECT_EQ(fillWithLattice(lShape, 0.25, {}).size(), 21u);
+}
+
+TEST(Scene, PlaceNodesNumbersWallsFirstAndSharesCorners) {
+  Scene scene;
+  Wall left = makeWall({{0, 1}, {0, 0}}, 0.25);
+  left.name = "left";
+  Wall bottom = makeWall({{0, 0}, {2, 0}}, 0.25);
+  bottom.name = "bottom";
+  scene.walls = {left, bottom};
+  Body column;
+  column.name = "column";
+  column.material = "water";
+  column.materialIndex = 1;
+  column.boundary = box(0, 0, 0.5, 1);
+  column.spacing = 0.25;
+  column.velocity = Vector(0.5, 0);
+  scene.bodies = {column};
+
+  CaseState state;
+  const PlacedNodes placed = placeNodes(scene, {"mud", "water"}, state);
+  const Nodes& nodes = state.nodes;
+  nodes.checkConsistent();
+  // left: 5 nodes; bottom: 9, of which the corner (0,0) is left's.
+  ASSERT_EQ(placed.wallNodesPerPatch, (std::vector<std::size_t>{5, 8}));
+  ASSERT_EQ(placed.particlesPerBody, (std::vector<std::size_t>{2 * 4}));
+  ASSERT_EQ(nodes.size(), 5u + 8u + 8u);
+  EXPECT_EQ(state.wallSegments.size(), 4u + 8u);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    EXPECT_EQ(nodes.id[i], std::int64_t(i));
+    const bool wall = i < 13;
+    EXPECT_EQ(nodes.isWall(i), wall);
+    EXPECT_EQ(nodes.material[i], wall ? -1 : 1);
+    EXPECT_EQ(nodes.patch[i] >= 0, wall);
+    if (!wall) {
+      EXPECT_EQ(nodes.u[i], Vector(0.5, 0));
+    }
+  }
+  // The bottom's first segment starts at the shared corner node.
+  EXPECT_EQ(state.wallSegments[4][0], 4);
+  EXPECT_EQ(nodes.x[4], Vector(0, 0));
+  EXPECT_EQ(nodes.patchNames, (std::vector<std::string>{"left", "bottom"}));
+  EXPECT_EQ(nodes.materialNames, (std::vector<std::string>{"mud", "water"}));
+}
+
+TEST(Scene, NeighbouringBodiesShareOneRowOfParticles) {
+  Scene scene;
+  for (int k = 0; k < 2; ++k) {
+    Body body;
+    body.name = k ? "right" : "left";
+    body.materialIndex = k;
+    body.boundary = box(k, 0, k + 1, 1);
+    body.spacing = 0.25;
+    scene.bodies.push_back(body);
+  }
+  CaseState state;
+  const PlacedNodes placed = placeNodes(scene, {"a", "b"}, state);
+  EXPECT_EQ(placed.particlesPerBody, (std::vector<std::size_t>{25, 20}));
+  for (std::size_t i = 0; i < state.nodes.size(); ++i)
+    for (std::size_t j = i + 1; j < state.nodes.size(); ++j)
+      ASSERT_GT((state.nodes.x[i] - state.nodes.x[j]).norm(), 0.2);
+}
+
+TEST(Scene, EmptyBodyIsAnInputError) {
+  Scene scene;
+  Body body;
+  body.name = "sliver";
+  body.keyPath = "bodies/sliver";
+  body.boundary = box(0, 0, 1, 0.1);
+  body.spacing = 0.25;
+  scene.bodies = {body};
+  scene.walls = {makeWall({{-1, 0}, {2, 0}}, 0.25)};  // its only row sits on the wall
+  CaseState state;
+  try {
+    placeNodes(scene, {"water"}, state);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.keyPath(), "bodies/sliver");
+    EXPECT_NE(std::string(e.what()).find("no particle fits"), std::string::npos);
+  }
+}
+
+TEST(Scene, ArrangementNamesTheOffenders) {
+  Scene scene;
+  for (const char* name : {"first", "second"}) {
+    Body body;
+    body.name = name;
+    body.keyPath = std::string("bodies/") + name;
+    body.spacing = 0.1;
+    scene.bodies.push_back(body);
+  }
+  scene.bodies[0].boundary = box(0, 0, 1, 1);
+  scene.bodies[1].boundary = box(1, 0, 2, 1);  // touching: fine
+  Wall floor = makeWall({{-1, 0}, {3, 0}}, 0.1);
+  floor.name = "floor";
+  scene.walls = {floor};
+  EXPECT_NO_THROW(scene.checkArrangement());
+
+  scene.bodies[1].boundary = box(0.5, 0, 2, 1);
+  try {
+    scene.checkArrangement();
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'first' and 'second' overlap"), std::string::npos)
+        << e.what();
+  }
+
+  scene.bodies[1].boundary = box(1, 0, 2, 1);
+  scene.walls[0].points = {{-1, 0.5}, {0.5, 0.5}};  // into the first body
+  try {
+    scene.checkArrangement();
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("body 'first' crosses wall 'floor'"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.keyPath(), "bodies/first");
+  }
+}
+
+namespace {
+
+Scene readScene(const std::string& text) {
+  return Scene::read(Dictionary::fromString(text, "blockPfemMeshDict"), {"water", "mud"});
+}
+
+std::string readError(const std::string& text) {
+  try {
+    readScene(text);
+  } catch (const InputError& e) {
+    return e.keyPath() + " | " + e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(SceneRead, ReadsWallsBodiesDefaultsAndVariables) {
+  const Scene scene = readScene(R"(
+    H 0.2;                      // a user variable
+    spacing 0.01;
+    walls
+    {
+        floor { type wall; points ((0 0) (1 0)); }
+        lid   { type wall; points ((0 1) (1 1) (1 2)); closed yes; spacing 0.05; }
+    }
+    bodies
+    {
+        pool  { material mud; shape box; min (0 0); max (0.5 $H); U (1 0); }
+        wedge { material water; shape polygon; points ((0.6 0) (0.6 0.3) (0.9 0)); spacing 0.02; }
+    }
+  )");
+  ASSERT_EQ(scene.walls.size(), 2u);
+  EXPECT_FALSE(scene.alpha);
+  EXPECT_EQ(scene.walls[0].name, "floor");
+  EXPECT_FALSE(scene.walls[0].closed);
+  EXPECT_DOUBLE_EQ(scene.walls[0].spacing, 0.01);
+  EXPECT_TRUE(scene.walls[1].closed);
+  EXPECT_DOUBLE_EQ(scene.walls[1].spacing, 0.05);
+  EXPECT_EQ(scene.walls[1].keyPath, "walls/lid");
+
+  ASSERT_EQ(scene.bodies.size(), 2u);
+  const Body& pool = scene.bodies[0];
+  EXPECT_EQ(pool.materialIndex, 1);
+  EXPECT_EQ(pool.velocity, Vector(1, 0));
+  EXPECT_DOUBLE_EQ(pool.area(), 0.5 * 0.2);
+  EXPECT_GT(signedArea(pool.boundary), 0.0);
+  const Body& wedge = scene.bodies[1];
+  EXPECT_EQ(wedge.shape, BodyShape::polygon);
+  EXPECT_EQ(wedge.velocity, Vector::Zero());
+  EXPECT_DOUBLE_EQ(wedge.spacing, 0.02);
+  EXPECT_GT(signedArea(wedge.boundary), 0.0);  // given clockwise, stored counter-clockwise
+  EXPECT_NEAR(wedge.area(), 0.5 * 0.3 * 0.3, 1e-15);
+}
+
+TEST(SceneRead, BadEntriesNameTheirKeyPath) {
+  const std::string walls = "walls { floor { type wall; points ((0 0) (1 0)); } }\n";
+  const std::string box = "shape box; min (0 0); max (1 1);";
+  auto body = [&](const std::string& inside) {
+    return "spacing 0.1;\n" + walls + "bodies { b { " + inside + " } }";
+  };
+  struct Case {
+    std::string text, says;
+  };
+  const std::vector<Case> cases{
+      {body("material water; " + box + " spacing -1;"), "bodies/b/spacing | "},
+      {body("material oil; " + box), "bodies/b/material | "},
+      {body("material water; " + box + " colour red;"), "bodies/b/colour | "},
+      {body("material water; shape circle;"), "bodies/b/shape | "},
+      {body("material water; shape box; min (0 0); max (1 -1);"), "bodies/b/max | "},
+      {body("material water; shape polygon; points ((0 0) (1 1) (1 0) (0 1));"),
+       "bodies/b/points | "},
+      {body("material water; shape polygon; points ((0 0) (1 0));"), "bodies/b/points | "},
+      {body("material water; shape polygon; points ((0 0) (1 0) (2 0));"), "bodies/b/points | "},
+      {"spacing 0.1;\nbodies { }", "bodies | "},
+      {"spacing 0.1;\n" + walls, "bodies | "},
+      {walls + "bodies { b { material water; " + box + " } }", "walls/floor/spacing | "},
+      {"spacing 0.1; bodys { };\nbodies { b { material water; " + box + " } }", "bodys | "},
+      {"spacing 0.1; alpha 0;\nbodies { b { material water; " + box + " } }", "alpha | "},
+      {"spacing 0.1; walls { w { type wall; points ((0 0)); } }\nbodies { b { material water; " +
+           box + " } }",
+       "walls/w/points | "},
+      {"spacing 0.1; walls { w { type wall; points ((0 0) (0 0) (1 0)); } }\nbodies { b { "
+       "material water; " +
+           box + " } }",
+       "walls/w/points | "},
+  };
+  for (const Case& c : cases) {
+    const std::string error = readError(c.text);
+    EXPECT_EQ(error.rfind(c.says, 0), 0u) << c.text << "\n-> " << error;
+    EXPECT_NE(error.find("blockPfemMeshDict:"), std::string::npos) << error;
+  }
+}
