@@ -7,6 +7,7 @@ foreach(kind unit verification validation)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE pfemFoam GTest::gtest_main GTest::gmock)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
       PFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PFEM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
       PFEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -8,6 +8,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/hilbert_sort.h>
 
+#include <cmath>
 #include <utility>
 
 namespace pfem {
@@ -51,6 +52,38 @@ MeshingStatistics AlphaShapeMesher::mesh(Nodes& nodes, std::vector<Triangle>& tr
   delaunay.insert(input.begin(), input.end());
   std::vector<std::pair<Point, int>>().swap(input);
 
+  // A square of three wall nodes and a particle (a lattice in a tank's corner) is
+  // cocircular, and the Delaunay triangulation may split it either way. Split along the
+  // wall-only diagonal, the wall-only half is dropped and the corner of the fluid goes
+  // missing, or comes back at the next remesh: a volume jump of h^2/2 at rest. Flipping
+  // such ties so that both halves hold the particle keeps the triangulation Delaunay
+  // (the four points are on one circle, to round-off) and the mesh the same.
+  for (bool flipped = true; flipped;) {
+    flipped = false;
+    for (auto face = delaunay.finite_faces_begin(); face != delaunay.finite_faces_end(); ++face) {
+      if (!(nodes.isWall(face->vertex(0)->info()) && nodes.isWall(face->vertex(1)->info()) &&
+            nodes.isWall(face->vertex(2)->info())))
+        continue;
+      for (int i = 0; i < 3; ++i) {
+        const auto neighbour = face->neighbor(i);
+        if (delaunay.is_infinite(neighbour)) continue;
+        const auto opposite = neighbour->vertex(neighbour->index(face));
+        if (nodes.isWall(opposite->info())) continue;
+        // On the circle up to round-off (particles at rest still move by 1e-17 m).
+        const Point centre = CGAL::circumcenter(face->vertex(0)->point(),
+                                                face->vertex(1)->point(),
+                                                face->vertex(2)->point());
+        const double radius = std::sqrt(CGAL::squared_distance(centre, face->vertex(0)->point()));
+        const double distance = std::sqrt(CGAL::squared_distance(centre, opposite->point()));
+        if (std::abs(distance - radius) > 1e-9 * radius) continue;
+        delaunay.flip(face, i);
+        flipped = true;
+        break;
+      }
+      if (flipped) break;
+    }
+  }
+
   MeshingStatistics statistics;
   statistics.delaunayTriangles = delaunay.number_of_faces();
   triangles.clear();
@@ -89,6 +122,8 @@ MeshingStatistics AlphaShapeMesher::mesh(Nodes& nodes, std::vector<Triangle>& tr
   statistics.keptTriangles = triangles.size();
 
   setBoundaryFlags(nodes, triangles);
+  dropWallCornerTriangles(nodes, triangles);
+  statistics.keptTriangles = triangles.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (nodes.flags[i] & NodeFlag::freeSurface) ++statistics.freeSurfaceNodes;
     if (nodes.flags[i] & NodeFlag::isolated) ++statistics.isolatedParticles;

@@ -22,7 +22,8 @@ class AlphaShapeMesher {
   explicit AlphaShapeMesher(double alpha) : alpha_(alpha) {}
 
   // Triangulates nodes.x; keeps the triangles that pass the alpha test and are not made
-  // of wall nodes only; orients them counter-clockwise. Then sets the freeSurface,
+  // of wall nodes only; orients them counter-clockwise; drops wall-corner triangles
+  // (dropWallCornerTriangles). Then sets the freeSurface,
   // isolated and interface flags of the particles (see setBoundaryFlags).
   MeshingStatistics mesh(Nodes& nodes, std::vector<Triangle>& triangles) const;
 
@@ -36,6 +37,17 @@ class AlphaShapeMesher {
 // used by exactly one triangle, isolated if it is in no triangle, interface if it shares
 // a triangle with a particle of another material. Wall nodes keep only the wall flag.
 void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles);
+
+// Drops the triangles made of two wall nodes and one free-surface particle that reach
+// past the free surface along the wall: the particle shares one of the wall nodes (the
+// inner one) with another triangle and lies level with it, not with the other (outer)
+// one. Such a triangle is air between a wall and a free surface that meets it (above the
+// waterline in a corner, beyond the toe of a column on the bed): its free edge would
+// carry a non-zero pressure (the pressure is linear in it, p = 0 at the particle only), a
+// spurious traction that sets water at rest in motion. Where the particle is level with
+// the outer node the triangle is the fluid's own corner and stays. Sets the flags again;
+// returns how many were dropped.
+std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangles);
 
 // An order of the points along a space-filling curve (CGAL's spatial sort), used to
 // number unknowns so that neighbours are close in memory and in the matrix.

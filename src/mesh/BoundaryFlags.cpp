@@ -1,6 +1,7 @@
 // setBoundaryFlags lives apart from the CGAL translation unit so that it (and whoever
 // edits it) compiles in a second, not twelve.
 #include <algorithm>
+#include <cmath>
 
 #include "mesh/AlphaShapeMesher.hpp"
 
@@ -63,6 +64,66 @@ void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles) {
     if (otherMaterial) flags |= NodeFlag::interface;
     nodes.flags[i] = flags;
   }
+}
+
+}  // namespace pfem
+
+namespace pfem {
+
+std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangles) {
+  // Node -> triangles incidence, to ask whether a particle shares a wall node with
+  // another of its triangles.
+  const std::size_t n = nodes.size();
+  std::vector<int> start(n + 1, 0);
+  for (const Triangle& t : triangles)
+    for (int v : t) ++start[v + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<int> incident(start[n]);
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      for (int v : triangles[t]) incident[fill[v]++] = int(t);
+  }
+  auto sharedElsewhere = [&](int particle, int wallNode, std::size_t self) {
+    for (int k = start[particle]; k < start[particle + 1]; ++k) {
+      if (std::size_t(incident[k]) == self) continue;
+      const Triangle& t = triangles[incident[k]];
+      if (t[0] == wallNode || t[1] == wallNode || t[2] == wallNode) return true;
+    }
+    return false;
+  };
+  std::vector<bool> drop(triangles.size(), false);
+  std::size_t dropped = 0;
+  for (std::size_t e = 0; e < triangles.size(); ++e) {
+    const Triangle& t = triangles[e];
+    int walls[2], count = 0, particle = -1;
+    for (int v : t) {
+      if (nodes.isWall(v)) {
+        if (count < 2) walls[count] = v;
+        ++count;
+      } else {
+        particle = v;
+      }
+    }
+    if (count != 2 || !(nodes.flags[particle] & NodeFlag::freeSurface)) continue;
+    const bool shared0 = sharedElsewhere(particle, walls[0], e);
+    const bool shared1 = sharedElsewhere(particle, walls[1], e);
+    if (shared0 == shared1) continue;  // not a corner of the fluid
+    const int inner = shared0 ? walls[0] : walls[1];
+    const int outer = shared0 ? walls[1] : walls[0];
+    // The particle level with the inner node: the triangle reaches past the free surface
+    // along the wall. Level with the outer node: it is the fluid's own corner; keep it.
+    const Vector along = nodes.x[outer] - nodes.x[inner];
+    const double t01 = (nodes.x[particle] - nodes.x[inner]).dot(along) / along.squaredNorm();
+    if (std::abs(t01) < 0.5) drop[e] = true, ++dropped;
+  }
+  if (dropped == 0) return 0;
+  std::size_t kept = 0;
+  for (std::size_t e = 0; e < triangles.size(); ++e)
+    if (!drop[e]) triangles[kept++] = triangles[e];
+  triangles.resize(kept);
+  setBoundaryFlags(nodes, triangles);
+  return dropped;
 }
 
 }  // namespace pfem

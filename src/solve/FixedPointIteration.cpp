@@ -15,12 +15,18 @@ static_assert(std::is_same_v<realtype, double>, "KINSOL must be built in double 
 struct FixedPointIteration::Kinsol {
   SUNContext context = nullptr;
   void* memory = nullptr;
-  N_Vector iterate = nullptr;  // wraps the caller's vector (no copy)
-  N_Vector scale = nullptr;    // wraps the caller's scale
+  // KINSOL iterates on the scaled variables z = scale * y, all of order one: its
+  // Anderson least-squares problem uses plain dot products, which would otherwise see only
+  // the largest entries (pressures in Pa beside velocities in m/s).
+  Eigen::VectorXd z;
+  N_Vector iterate = nullptr;  // wraps z (no copy)
+  N_Vector unit = nullptr;     // ones: the scaling is already in z
   long size = -1;
   int depth = -1;
   // Per solve:
   const Map* map = nullptr;
+  const Eigen::VectorXd* scale = nullptr;
+  Eigen::VectorXd y, g;  // unscaled argument and value of the caller's map
   std::exception_ptr exception;
   std::string kinsolMessage;
 
@@ -35,8 +41,8 @@ struct FixedPointIteration::Kinsol {
   void release() {
     if (memory) KINFree(&memory);
     if (iterate) N_VDestroy(iterate);
-    if (scale) N_VDestroy(scale);
-    iterate = scale = nullptr;
+    if (unit) N_VDestroy(unit);
+    iterate = unit = nullptr;
     size = -1;
   }
 
@@ -44,9 +50,12 @@ struct FixedPointIteration::Kinsol {
     auto* self = static_cast<Kinsol*>(data);
     try {
       const long n = N_VGetLength(y);
-      Eigen::Map<const Eigen::VectorXd> yv(N_VGetArrayPointer(y), n);
-      Eigen::Map<Eigen::VectorXd> gv(N_VGetArrayPointer(g), n);
-      return (*self->map)(yv, gv) ? 0 : -1;
+      Eigen::Map<const Eigen::VectorXd> zv(N_VGetArrayPointer(y), n);
+      Eigen::Map<Eigen::VectorXd> gz(N_VGetArrayPointer(g), n);
+      self->y = zv.cwiseQuotient(*self->scale);
+      if (!(*self->map)(self->y, self->g)) return -1;
+      gz = self->g.cwiseProduct(*self->scale);
+      return 0;
     } catch (...) {
       self->exception = std::current_exception();
       return -1;
@@ -56,14 +65,17 @@ struct FixedPointIteration::Kinsol {
     static_cast<Kinsol*>(data)->kinsolMessage = std::string(function) + ": " + message;
   }
 
-  void prepare(Eigen::VectorXd& y, const Eigen::VectorXd& s, int andersonDepth) {
-    const long n = static_cast<long>(y.size());
+  void prepare(long n, int andersonDepth) {
     if (n != size || andersonDepth != depth) {
       release();
-      iterate = N_VMake_Serial(n, y.data(), context);
-      scale = N_VMake_Serial(n, const_cast<double*>(s.data()), context);
+      z.resize(n);
+      y.resize(n);
+      g.resize(n);
+      iterate = N_VMake_Serial(n, z.data(), context);
+      unit = N_VNew_Serial(n, context);
       memory = KINCreate(context);
-      if (!iterate || !scale || !memory) throw std::runtime_error("KINSOL: out of memory");
+      if (!iterate || !unit || !memory) throw std::runtime_error("KINSOL: out of memory");
+      N_VConst(1.0, unit);
       // Anderson depth must be set before KINInit (TOOLCHAIN.md: after it, KINSol crashes).
       check(KINSetMAA(memory, andersonDepth), "KINSetMAA");
       check(KINInit(memory, evaluate, iterate), "KINInit");
@@ -74,8 +86,6 @@ struct FixedPointIteration::Kinsol {
       size = n;
       depth = andersonDepth;
     }
-    N_VSetArrayPointer(y.data(), iterate);
-    N_VSetArrayPointer(const_cast<double*>(s.data()), scale);
   }
   static void check(int flag, const char* what) {
     if (flag != KIN_SUCCESS)
@@ -98,15 +108,19 @@ FixedPointIteration::Result FixedPointIteration::solve(Eigen::VectorXd& y,
     result.converged = true;
     return result;
   }
+  if (!(scale.array() > 0).all()) throw std::logic_error("FixedPointIteration: scale <= 0");
   Kinsol& k = *kinsol_;
-  k.prepare(y, scale, andersonDepth);
+  k.prepare(static_cast<long>(y.size()), andersonDepth);
+  k.z = y.cwiseProduct(scale);
+  k.scale = &scale;
   Kinsol::check(KINSetFuncNormTol(k.memory, tolerance), "KINSetFuncNormTol");
   Kinsol::check(KINSetNumMaxIters(k.memory, maxIterations), "KINSetNumMaxIters");
   k.map = &map;
   k.exception = nullptr;
   k.kinsolMessage.clear();
 
-  const int flag = KINSol(k.memory, k.iterate, KIN_FP, k.scale, k.scale);
+  const int flag = KINSol(k.memory, k.iterate, KIN_FP, k.unit, k.unit);
+  y = k.z.cwiseQuotient(scale);
   long iterations = 0;
   double norm = 0.0;
   KINGetNumNonlinSolvIters(k.memory, &iterations);

@@ -15,7 +15,7 @@ class FixedPointIteration {
  public:
   // Writes g = G(y). Returns false when G cannot be evaluated at y (the iteration then stops
   // and solve() reports `failure`, which the map should set).
-  using Map = std::function<bool(Eigen::Ref<const Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> g)>;
+  using Map = std::function<bool(const Eigen::VectorXd& y, Eigen::VectorXd& g)>;
 
   struct Result {
     bool converged = false;
@@ -30,7 +30,8 @@ class FixedPointIteration {
   FixedPointIteration& operator=(const FixedPointIteration&) = delete;
 
   // Iterates from the initial guess in `y` and leaves the newest iterate there. Converged
-  // when the scaled update max_k |scale_k (y_{m+1} - y_m)_k| <= tolerance. andersonDepth 0
+  // when the scaled update max_k |scale_k (y_{m+1} - y_m)_k| <= tolerance; scale > 0 is the
+  // reciprocal of each unknown's reference magnitude. andersonDepth 0
   // is the plain fixed-point iteration y_{m+1} = G(y_m). `failure` is what the map reported
   // when it returned false. Exceptions thrown by the map propagate (after KINSOL is left).
   Result solve(Eigen::VectorXd& y, const Eigen::VectorXd& scale, const Map& map,

@@ -10,6 +10,10 @@
 #include <klu.h>
 #include <umfpack.h>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 namespace pfem {
 
 namespace {
@@ -21,6 +25,21 @@ constexpr std::array<std::pair<LinearSolverType, std::string_view>, 3> solverNam
 }};
 
 using SparseMatrix = LinearSolver::SparseMatrix;
+
+// Each remesh frees the factors of the old pattern and allocates those of the new one (MBs
+// at damBreak sizes). glibc would return such blocks to the system and fault the pages back
+// in at once, which made KLU's first factorization after a remesh 2-2.4x slower (measured,
+// benchmarks/linearSolvers/README.md). Keep freed memory in the process for reuse instead.
+void keepFreedMemoryForReuse() {
+#ifdef __GLIBC__
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    return true;
+  }();
+  (void)done;
+#endif
+}
 
 void requireCompressedSquare(const SparseMatrix& matrix) {
   if (!matrix.isCompressed() || matrix.rows() != matrix.cols())
@@ -41,7 +60,9 @@ class SparseLUSolver final : public LinearSolver {
     }
     return true;
   }
-  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { x = lu_.solve(b); }
+  void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
+    x = lu_.solve(b);
+  }
   LinearSolverType type() const override { return LinearSolverType::sparseLU; }
 
  private:
@@ -51,6 +72,7 @@ class SparseLUSolver final : public LinearSolver {
 class UmfpackSolver final : public LinearSolver {
  public:
   UmfpackSolver() {
+    keepFreedMemoryForReuse();
     umfpack_di_defaults(control_.data());
     // Iterative refinement costs one residual and one extra solve per step; the
     // factorization of these systems is accurate to ~1e-13 without it (test_LinearSolver).
@@ -85,7 +107,7 @@ class UmfpackSolver final : public LinearSolver {
     matrix_ = &matrix;
     return true;
   }
-  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+  void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
     if (x.data() == b.data()) {
       rhsCopy_ = b;
       solveInto(rhsCopy_, x);
@@ -97,7 +119,7 @@ class UmfpackSolver final : public LinearSolver {
   LinearSolverType type() const override { return LinearSolverType::umfpack; }
 
  private:
-  void solveInto(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  void solveInto(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) {
     umfpack_di_wsolve(UMFPACK_A, matrix_->outerIndexPtr(), matrix_->innerIndexPtr(),
                       matrix_->valuePtr(), x.data(), b.data(), numeric_, control_.data(),
                       info_.data(), intWork_.data(), work_.data());
@@ -119,7 +141,10 @@ class UmfpackSolver final : public LinearSolver {
 
 class KluSolver final : public LinearSolver {
  public:
-  KluSolver() { klu_defaults(&common_); }
+  KluSolver() {
+    keepFreedMemoryForReuse();
+    klu_defaults(&common_);
+  }
   ~KluSolver() override { release(); }
 
   void analyzePattern(const SparseMatrix& matrix) override {
@@ -157,7 +182,7 @@ class KluSolver final : public LinearSolver {
     pivotedRcond_ = common_.rcond;
     return true;
   }
-  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+  void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
     if (x.data() != b.data()) x = b;
     klu_solve(symbolic_, numeric_, n_, 1, x.data(), &common_);
   }

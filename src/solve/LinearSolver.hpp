@@ -36,7 +36,7 @@ class LinearSolver {
   // is singular (or the factorization failed); failure() then says why.
   virtual bool factorize(const SparseMatrix& matrix) = 0;
   // x = A^-1 b with the last factorization. `x` may alias `b`.
-  virtual void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+  virtual void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) = 0;
 
   virtual LinearSolverType type() const = 0;
   const std::string& failure() const { return failure_; }

@@ -18,7 +18,7 @@ PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
   PfemSolutionControls c;
   if (const Dictionary* r = dict.findDict("remeshing")) {
     r->checkKeys({"alpha", "qualityDrop", "minQuality", "contactDistance",
-                  "maxStepsBetweenRemeshes", "remeshEveryStep"});
+                  "maxStepsBetweenRemeshes", "remeshEveryStep", "minParticleDistance"});
     RemeshingControls& m = c.remeshing;
     m.alpha = positive(*r, "alpha", m.alpha);
     if (m.alpha < 1.0 / std::sqrt(2.0))
@@ -36,6 +36,9 @@ PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
     if (m.maxStepsBetweenRemeshes < 1)
       r->error("maxStepsBetweenRemeshes", "expected a whole number >= 1");
     m.remeshEveryStep = r->getOrDefault<bool>("remeshEveryStep", m.remeshEveryStep);
+    m.minParticleDistance = r->getOrDefault<double>("minParticleDistance", m.minParticleDistance);
+    if (!(m.minParticleDistance >= 0 && m.minParticleDistance < 1))
+      r->error("minParticleDistance", "expected a fraction of h in [0, 1)");
   }
   if (const Dictionary* t = dict.findDict("timeStepping")) {
     t->checkKeys({"minDeltaT", "maxIncrease"});

@@ -11,6 +11,7 @@
 //       contactDistance  0.8;   // ... or when a boundary particle comes this close (times h)
 //                               // to a node it is not connected to (new contact)
 //       maxStepsBetweenRemeshes 20;
+//       minParticleDistance 0.1;  // at a remesh, merge particles closer than this (times h)
 //       remeshEveryStep  no;    // the classic PFEM choice; costs a triangulation per step
 //   }
 //   timeStepping { minDeltaT 1e-7; maxIncrease 1.2; }
@@ -30,6 +31,7 @@ struct RemeshingControls {
   double minQuality = 0.05;
   double contactDistance = 0.8;
   int maxStepsBetweenRemeshes = 20;
+  double minParticleDistance = 0.1;
   bool remeshEveryStep = false;
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "core/InputError.hpp"
 #include "fem/DofNumbering.hpp"
@@ -52,6 +53,19 @@ struct PfemStepSolver::Impl {
   bool needsAnalysis = true;
   std::vector<double> elementDensity, elementViscosity;
   std::vector<int> lawOfMaterial;  // Nodes::material index -> law index
+
+  // The last converged step, per node, for extrapolating the initial guess: the node's id,
+  // what this solver wrote (u^n, p^n) and its change over that step, and the step's dt
+  // (0: none). Keyed by Nodes::id, so it survives remeshing and renumbering.
+  struct NodeHistory {
+    std::vector<std::int64_t> id;
+    std::vector<Vector> velocity, velocityChange;
+    std::vector<double> pressure, pressureChange;
+  } history;
+  std::vector<Vector> startVelocity;  // the nodes' u^n and p^n at the start of this step
+  std::vector<double> startPressure;
+  std::unordered_map<std::int64_t, int> historyIndex;
+  double lastDt = 0.0;
 
   // Per step (kept to avoid allocation).
   std::vector<Vector> positions;
@@ -118,6 +132,7 @@ struct PfemStepSolver::Impl {
     assembler.buildPattern(dofs, triangles);
     computeElementProperties(nodes, triangles);
     needsAnalysis = true;
+    haveFactorization = false;
     haveConnectivity = true;
   }
 
@@ -146,9 +161,69 @@ struct PfemStepSolver::Impl {
           scale[d] = c == fem::pressureComponent ? 1.0 / pressure : 1.0 / velocity;
   }
 
-  // G(y): assemble on x^n + dt u(y) and solve.
+  // Factorization state (see StepSettings::refactorize).
+  bool haveFactorization = false;  // of the current pattern
+  bool factorizeNext = false;      // at the next evaluation of G
+  bool refactorizeNextStep = false;
+  bool freshThisStep = false;  // M was factorized during this attempt
+  double factorizedDt = 0.0;
+  int factorizations = 0;
+  double previousUpdate = 0.0;  // |G(y) - y| of the last evaluation, scaled
+  int evaluations = 0;
+  double tolerance = 0.0;
+  Eigen::VectorXd residual;
+
+  // Measured on damBreak columns (benchmarks/linearSolvers/README.md): the total cost is flat
+  // between 0.25 and 0.4 at a/16 and falls with it at a/32, where factorizing is dearer.
+  static constexpr double slowContraction = 0.3;
+  static constexpr double dtChangeForRefactorization = 0.1;
+
+  // G(y) = y + M^-1 (f(x(y)) - A(x(y)) y) with x(y) = x^n + dt u(y); M = A(x(y)) when it is
+  // factorized at this y, and then G(y) = A^-1 f.
+  // y0 = y^n + (dt/dt_n)(y^n - y^{n-1}) for the values that the caller left as this solver
+  // wrote them (particle motion may stop a particle at a wall): it starts the iteration a
+  // step's change in acceleration from the solution instead of a whole step's acceleration.
+  void extrapolate(const Nodes& nodes, double dt) {
+    if (!(lastDt > 0)) return;
+    const double ratio = dt / lastDt;
+    const bool sameOrder = history.id == nodes.id;
+    if (!sameOrder) {
+      historyIndex.clear();
+      for (std::size_t k = 0; k < history.id.size(); ++k)
+        historyIndex.emplace(history.id[k], static_cast<int>(k));
+    }
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      int k = static_cast<int>(n);
+      if (!sameOrder) {
+        const auto found = historyIndex.find(nodes.id[n]);
+        if (found == historyIndex.end()) continue;
+        k = found->second;
+      }
+      const auto& d = dofs.dofs(n);
+      if (nodes.u[n] == history.velocity[k])
+        for (int i = 0; i < dim; ++i)
+          if (d[i] >= 0) iterate[d[i]] += ratio * history.velocityChange[k][i];
+      const int dp = d[fem::pressureComponent];
+      if (dp >= 0 && nodes.p[n] == history.pressure[k])
+        iterate[dp] += ratio * history.pressureChange[k];
+    }
+  }
+
+  void recordHistory(const Nodes& nodes, double dt) {
+    history.id = nodes.id;
+    history.velocity = nodes.u;
+    history.pressure = nodes.p;
+    history.velocityChange.resize(nodes.size());
+    history.pressureChange.resize(nodes.size());
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      history.velocityChange[n] = nodes.u[n] - startVelocity[n];
+      history.pressureChange[n] = nodes.p[n] - startPressure[n];
+    }
+    lastDt = dt;
+  }
+
   bool evaluate(const Nodes& nodes, double dt, const fem::AssemblyParameters& parameters,
-                Eigen::Ref<const Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> g) {
+                const Eigen::VectorXd& y, Eigen::VectorXd& g) {
     const Clock::time_point start = Clock::now();
     for (std::size_t n = 0; n < nodes.size(); ++n) {
       Vector x = nodes.x[n];
@@ -156,8 +231,14 @@ struct PfemStepSolver::Impl {
         if (const int d = dofs.dof(n, i); d >= 0) x[i] += dt * y[d];
       positions[n] = x;
     }
+    const bool factorize = factorizeNext || !haveFactorization ||
+                           settings.refactorize == Refactorization::everyIteration;
+    // A fresh factorization needs the matrix; the chord iterations only the residual.
     const long inverted =
-        assembler.assemble(positions, nodes.u, elementDensity, elementViscosity, parameters);
+        factorize
+            ? assembler.assemble(positions, nodes.u, elementDensity, elementViscosity, parameters)
+            : assembler.residual(positions, nodes.u, elementDensity, elementViscosity, parameters,
+                                 y, residual);
     const Clock::time_point assembled = Clock::now();
     assemblySeconds += std::chrono::duration<double>(assembled - start).count();
     if (inverted >= 0) {
@@ -167,20 +248,25 @@ struct PfemStepSolver::Impl {
                    ") is inverted or degenerate at x^n + dt u";
       return false;
     }
-    if (needsAnalysis) {
-      // After the first assembly, so that analyses that look at values see real ones.
-      linearSolver->analyzePattern(assembler.matrix());
-      needsAnalysis = false;
-    }
-    const bool factorized = linearSolver->factorize(assembler.matrix());
-    if (factorized) {
-      // Solve into g through a plain vector (g is a view of KINSOL's storage).
-      solution.resize(g.size());
-      linearSolver->solve(assembler.rhs(), solution);
-      g = solution;
+    bool ok = true;
+    if (factorize) {
+      if (needsAnalysis) {
+        // After the first assembly, so that analyses that look at values see real ones.
+        linearSolver->analyzePattern(assembler.matrix());
+        needsAnalysis = false;
+      }
+      haveFactorization = ok = linearSolver->factorize(assembler.matrix());
+      factorizeNext = false;
+      freshThisStep = true;
+      factorizedDt = dt;
+      ++factorizations;
+      if (ok) linearSolver->solve(assembler.rhs(), g);
+    } else {
+      linearSolver->solve(residual, g);
+      g += y;
     }
     linearSeconds += secondsSince(assembled);
-    if (!factorized) {
+    if (!ok) {
       mapFailure = linearSolver->failure();
       return false;
     }
@@ -188,9 +274,15 @@ struct PfemStepSolver::Impl {
       mapFailure = "the linear solve gave non-finite values";
       return false;
     }
+    // A slowly contracting iteration with an old M: refactorize at the next step.
+    const double update = (g - y).cwiseProduct(scale).lpNorm<Eigen::Infinity>();
+    if (!factorize && evaluations > 0 && previousUpdate > 10 * tolerance &&
+        update > slowContraction * previousUpdate)
+      refactorizeNextStep = true;
+    previousUpdate = update;
+    ++evaluations;
     return true;
   }
-  Eigen::VectorXd solution;
 };
 
 PfemStepSolver::PfemStepSolver(const StepSettings& settings, const TransportProperties& transport)
@@ -222,7 +314,6 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
   StepReport report;
   report.unknowns = m.dofs.size();
   m.assemblySeconds = m.linearSeconds = 0.0;
-  m.mapFailure.clear();
   m.positions.resize(nodes.size());
 
   // Initial guess: u^n, p^n.
@@ -233,19 +324,43 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
       if (d[i] >= 0) m.iterate[d[i]] = nodes.u[n][i];
     if (d[fem::pressureComponent] >= 0) m.iterate[d[fem::pressureComponent]] = nodes.p[n];
   }
+  m.startVelocity = nodes.u;
+  m.startPressure = nodes.p;
+  m.extrapolate(nodes, dt);
   m.computeScale(nodes, dt, bodyForce);
 
   const fem::AssemblyParameters parameters{dt, bodyForce, m.settings.tauFactor,
                                            m.settings.includeInertia};
-  const FixedPointIteration::Map map = [&](Eigen::Ref<const Eigen::VectorXd> y,
-                                           Eigen::Ref<Eigen::VectorXd> g) {
+  const FixedPointIteration::Map map = [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) {
     return m.evaluate(nodes, dt, parameters, y, g);
   };
   const int depth =
       m.settings.nonlinearSolver == NonlinearSolverType::anderson ? m.settings.andersonDepth : 0;
-  const FixedPointIteration::Result result =
-      m.fixedPoint.solve(m.iterate, m.scale, map, depth, m.settings.tolerance,
-                         m.settings.maxIterations, &m.mapFailure);
+  m.tolerance = m.settings.tolerance;
+  m.factorizations = 0;
+  const Eigen::VectorXd initialGuess = m.iterate;
+  FixedPointIteration::Result result;
+  int iterations = 0;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const bool dtMoved =
+        std::abs(dt / m.factorizedDt - 1.0) > Impl::dtChangeForRefactorization;
+    m.factorizeNext = m.settings.refactorize != Refactorization::whenSlow ||
+                      m.refactorizeNextStep || dtMoved || attempt > 0;
+    m.refactorizeNextStep = false;
+    m.freshThisStep = false;
+    m.evaluations = 0;
+    m.previousUpdate = 0.0;
+    m.mapFailure.clear();
+    if (attempt > 0) m.iterate = initialGuess;
+    result = m.fixedPoint.solve(m.iterate, m.scale, map, depth, m.settings.tolerance,
+                                m.settings.maxIterations, &m.mapFailure);
+    iterations += result.iterations;
+    // A failure with a matrix factorized at an earlier step may be the old matrix's fault:
+    // try once more with a fresh one.
+    if (result.converged || m.freshThisStep) break;
+  }
+  result.iterations = iterations;
+  report.factorizations = m.factorizations;
 
   report.converged = result.converged;
   report.iterations = result.iterations;
@@ -265,6 +380,7 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
       const int dp = d[fem::pressureComponent];
       nodes.p[n] = dp >= 0 ? m.iterate[dp] : 0.0;
     }
+    m.recordHistory(nodes, dt);
   }
   report.assemblySeconds = m.assemblySeconds;
   report.linearSolveSeconds = m.linearSeconds;

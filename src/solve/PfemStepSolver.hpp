@@ -2,8 +2,10 @@
 // One PFEM step on a given mesh (DESIGN.md section 5, step 2): backward Euler for
 // (u^{n+1}, p^{n+1}) on the configuration x^{n+1} = x^n + dt u^{n+1}, P1/P1 with PSPG
 // (fem/P1Element.hpp), solved as the fixed point y = G(y), y = (u, p) of all unknowns,
-// where G(y) assembles the monolithic system on x^n + dt u(y) and solves it with a sparse
-// direct solver. KINSOL iterates G (plain or Anderson-accelerated).
+// where G(y) assembles the monolithic system A(x) y = f(x) on x = x^n + dt u(y) and solves
+// it with a sparse direct solver, G(y) = y + M^-1 (f - A y), M a factorization of A at this
+// or an earlier iterate (StepSettings::refactorize). KINSOL iterates G (plain or
+// Anderson-accelerated).
 //
 // The caller (the time loop) owns remeshing and particle motion:
 //   StepReport r = solver.solve(state.nodes, state.triangles, dt, b, remeshedSinceLastCall);
@@ -20,7 +22,8 @@ namespace pfem {
 
 struct StepReport {
   bool converged = false;
-  int iterations = 0;     // evaluations of G = assemblies = numeric factorizations
+  int iterations = 0;      // evaluations of G = assemblies
+  int factorizations = 0;  // numeric factorizations (see StepSettings::refactorize)
   double residual = 0.0;  // last scaled update max(|du|/Uref, |dp|/pref)
   double assemblySeconds = 0.0;
   double linearSolveSeconds = 0.0;  // symbolic analysis (after a remesh), factorizations, solves

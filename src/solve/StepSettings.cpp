@@ -31,7 +31,7 @@ std::string choice(const Dictionary& dict, const std::string& key, const std::st
 StepSettings StepSettings::read(const Dictionary& pfemSolution) {
   StepSettings s;
   if (const Dictionary* d = pfemSolution.findDict("nonlinear")) {
-    d->checkKeys({"solver", "tolerance", "maxIterations", "andersonDepth"});
+    d->checkKeys({"solver", "tolerance", "maxIterations", "andersonDepth", "refactorize"});
     s.nonlinearSolver = choice(*d, "solver", "anderson", {"fixedPoint", "anderson"}) ==
                                 "fixedPoint"
                             ? NonlinearSolverType::fixedPoint
@@ -48,6 +48,11 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
     if (s.andersonDepth < 1)
       d->error("andersonDepth",
                "expected a whole number >= 1, found " + std::to_string(s.andersonDepth));
+    const std::string when =
+        choice(*d, "refactorize", "whenSlow", {"everyIteration", "everyStep", "whenSlow"});
+    s.refactorize = when == "everyIteration" ? Refactorization::everyIteration
+                    : when == "everyStep"    ? Refactorization::everyStep
+                                             : Refactorization::whenSlow;
   }
   if (const Dictionary* d = pfemSolution.findDict("linear")) {
     d->checkKeys({"solver"});

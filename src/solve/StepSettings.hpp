@@ -8,23 +8,35 @@
 //       tolerance      1e-6;      // on the scaled update max(|du|/Uref, |dp|/pref)
 //       maxIterations  20;
 //       andersonDepth  3;
+//       refactorize    whenSlow;  // everyIteration | everyStep | whenSlow (see below)
 //   }
 //   linear        { solver klu; }               // sparseLU | umfpack | klu
 //   stabilization { tauFactor 1; includeInertia yes; }
 //
 // Every sub-dictionary and key is optional; the defaults are the values above.
+//
+// refactorize: the fixed-point map is G(y) = y + M^-1 (f(x(y)) - A(x(y)) y), whose fixed
+// point A(x(y)) y = f(x(y)) does not depend on M, the last factorized matrix. With
+// everyIteration, M = A(x(y)) (Picard: G(y) = A^-1 f); with everyStep, M is factorized at the
+// first iterate of each step (chord); with whenSlow, M is kept across steps and refactorized
+// after a remesh, when dt moved by more than 10 % since, or when an iteration contracted
+// by less than a factor 0.3 (then at the next step; a step that fails with an old M is
+// retried once with a fresh one). At damBreak sizes a factorization costs as much as 5-10
+// iterations (benchmarks/linearSolvers/README.md), hence the default.
 #include "io/Dictionary.hpp"
 #include "solve/LinearSolver.hpp"
 
 namespace pfem {
 
 enum class NonlinearSolverType { fixedPoint, anderson };
+enum class Refactorization { everyIteration, everyStep, whenSlow };
 
 struct StepSettings {
   NonlinearSolverType nonlinearSolver = NonlinearSolverType::anderson;
   double tolerance = 1e-6;
   int maxIterations = 20;
   int andersonDepth = 3;
+  Refactorization refactorize = Refactorization::whenSlow;
   // KLU with pivot reuse is the fastest on damBreak-sized systems and as accurate as the
   // others (benchmarks/linearSolvers/README.md).
   LinearSolverType linearSolver = LinearSolverType::klu;

@@ -42,16 +42,20 @@ class CaseRunner {
 
   const fs::path& dir() const { return dir_; }
 
-  // Replaces the value of the first `key value;` line of a dictionary (by text, so the
-  // rest of the file stays as the tutorial has it).
+  // Replaces the value of the first `key value;` entry that starts a line of a dictionary
+  // (by text, so the rest of the file stays as the tutorial has it; comments never match).
   void setEntry(const std::string& file, const std::string& key, const std::string& value) {
     std::string text = read(dir_ / file);
     std::size_t at = 0;
     for (;;) {
       at = text.find(key, at);
       if (at == std::string::npos) FAIL() << "no key '" << key << "' in " << file;
-      const bool startsWord = at == 0 || std::isspace((unsigned char)text[at - 1]) ||
-                              text[at - 1] == '{';
+      std::size_t lineStart = text.rfind('\n', at == 0 ? 0 : at - 1);
+      lineStart = lineStart == std::string::npos ? 0 : lineStart + 1;
+      bool startsLine = true;
+      for (std::size_t k = lineStart; k < at; ++k)
+        if (!std::isspace((unsigned char)text[k])) startsLine = false;
+      const bool startsWord = at == 0 || startsLine;
       const bool endsWord = at + key.size() < text.size() &&
                             std::isspace((unsigned char)text[at + key.size()]);
       if (startsWord && endsWord) break;

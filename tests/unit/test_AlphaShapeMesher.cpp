@@ -172,9 +172,10 @@ TEST(AlphaShapeMesher, ColumnOnAWallMeshesDownToTheWall) {
   AlphaShapeMesher(1.3).mesh(nodes, triangles);
   double area = 0.0;
   for (const Triangle& t : triangles) area += signedTriangleArea(nodes, t);
-  // 3 x 4 cells above the wall, plus the half cell at the foot of the right side
-  // (wall (3h,0), (4h,0), particle (3h,h)); the left side meets the wall row the same way.
-  EXPECT_NEAR(area, 12 * h * h + 2 * 0.5 * h * h, 1e-12);
+  // Exactly the 3 x 4 cells above the wall: the half cells at the feet of the sides
+  // (wall (3h,0), (4h,0), particle (3h,h)) reach past the free surface along the wall and
+  // are dropped (dropWallCornerTriangles).
+  EXPECT_NEAR(area, 12 * h * h, 1e-12);
   for (std::size_t i = 9; i < 13; ++i) {  // the bottom row of particles
     const bool corner = i == 9 || i == 12;
     EXPECT_EQ(bool(nodes.flags[i] & NodeFlag::freeSurface), corner) << i;

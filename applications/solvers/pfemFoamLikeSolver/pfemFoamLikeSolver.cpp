@@ -16,6 +16,7 @@
 #include "io/TimeNames.hpp"
 #include "materials/TransportProperties.hpp"
 #include "mesh/AlphaShapeMesher.hpp"
+#include "mesh/ParticleSpacing.hpp"
 #include "mesh/RemeshCriterion.hpp"
 #include "post/FunctionObject.hpp"
 #include "post/VolumeAudit.hpp"
@@ -118,13 +119,17 @@ int main(int argc, char** argv) {
 
     TimeSplit split;
     long steps = 0, remeshes = 0, iterations = 0, retries = 0;
-    std::size_t removed = 0, wallCorrections = 0;
+    std::size_t removed = 0, wallCorrections = 0, merged = 0;
     bool remeshNow = true;  // the start folder's mesh may come from another alpha
     bool connectivityChanged = true;
     while (state.time < control.endTime * (1 - 1e-12)) {
       std::string remeshReason = remeshNow ? (steps == 0 ? "start" : remeshCriterion.reason()) : "";
       if (remeshNow) {
         Stopwatch clock;
+        const SpacingReport spacing =
+            mergeCloseParticles(state, controls.remeshing.minParticleDistance);
+        merged += spacing.merged;
+        removed += spacing.removedAtWalls;
         reorderNodes(state, spatialOrder(state.nodes.x));
         mesher.mesh(state.nodes, state.triangles);
         remeshCriterion.meshChanged(state.nodes, state.triangles);
@@ -196,8 +201,9 @@ int main(int argc, char** argv) {
                 100.0 * remeshes / std::max(steps, 1L));
     std::printf("  nonlinear iterations %ld (%.2f per step)\n", iterations,
                 double(iterations) / std::max(steps, 1L));
-    std::printf("  particles removed   %zu (left the domain), wall corrections %zu\n", removed,
-                wallCorrections);
+    std::printf("  particles removed   %zu (left the domain or met a wall node), merged %zu, "
+                "wall corrections %zu\n",
+                removed, merged, wallCorrections);
     for (std::size_t m = 0; m < audit.names().size(); ++m)
       std::printf("  volume drift %-10s max %.3e  final %+.3e  (|V - V0|/V0)\n",
                   audit.names()[m].c_str(), audit.maxDrift(m), audit.finalDrift(m));

@@ -1,0 +1,316 @@
+// Sparse direct solvers on the monolithic PFEM step system of a damBreak water column
+// (Martin & Moyce: a = 0.05715 m, height 2a, tank 5a), at a/8 ... a/64, and the cost of a
+// whole step of PfemStepSolver with each solver. Prints markdown tables (README.md).
+//
+//   linearSolverBenchmark [--sizes 8,16,32,64] [--repeat 15] [--steps 40] [--onlySteps]
+//                         [--defaultOnly]   (whole steps with the default StepSettings only:
+//                                            for profiling)
+//
+// Times are CPU time of this thread (the machine is shared), the median of `repeat` runs.
+// "analyze" runs once per mesh (ordering and symbolic analysis), "factorize" once per
+// nonlinear iteration at most, "solve" once per iteration.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/KLUSupport>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+#include <Eigen/UmfPackSupport>
+
+#include "fem/LatticeTank.hpp"
+#include "fem/SystemAssembler.hpp"
+#include "solve/LinearSolver.hpp"
+#include "solve/PfemStepSolver.hpp"
+
+using namespace pfem;
+using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+namespace {
+
+constexpr double a = 0.05715, g = 9.81, rho = 1000.0, mu = 1e-3;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double cpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+template <class F>
+double timeIt(F&& f, int repeat) {
+  std::vector<double> t;
+  for (int r = 0; r < repeat; ++r) {
+    const double start = cpuSeconds();
+    f();
+    t.push_back(cpuSeconds() - start);
+  }
+  return median(t);
+}
+
+CaseState damBreakColumn(int perA) {
+  fem::LatticeTankOptions o;
+  o.columns = perA;
+  o.rows = 2 * perA;
+  o.spacing = a / perA;
+  o.tankColumns = 5 * perA;
+  o.wallRows = 2 * perA + perA / 2;
+  o.jitter = 0.1;  // PFEM meshes are irregular
+  o.seed = 5;
+  return fem::makeLatticeTank(o);
+}
+
+TransportProperties water() {
+  TransportProperties t;
+  MaterialProperties m;
+  m.name = "water";
+  m.transportModel = "Newtonian";
+  m.rho = rho;
+  m.mu = mu;
+  t.materials.push_back(m);
+  return t;
+}
+
+// Courant 0.5 at the collapse velocity scale sqrt(2 g a).
+double stepFor(int perA) { return 0.5 * (a / perA) / std::sqrt(2 * g * a); }
+
+struct System {
+  SpMat matrix;
+  Eigen::VectorXd rhs;
+  int particles = 0, activeNodes = 0;
+};
+
+System assembleSystem(int perA, bool inertia) {
+  const CaseState state = damBreakColumn(perA);
+  const fem::DofNumbering dofs(state.nodes, state.triangles);
+  fem::SystemAssembler assembler;
+  assembler.buildPattern(dofs, state.triangles);
+  const std::vector<double> density(state.triangles.size(), rho);
+  const std::vector<double> viscosity(state.triangles.size(), mu);
+  const fem::AssemblyParameters parameters{stepFor(perA), Vector(0, -g), 1.0, inertia};
+  assembler.assemble(state.nodes.x, state.nodes.u, density, viscosity, parameters);
+  System s{assembler.matrix(), assembler.rhs()};
+  for (std::size_t n = 0; n < state.nodes.size(); ++n) {
+    s.particles += !state.nodes.isWall(n);
+    s.activeNodes += dofs.isActive(n);
+  }
+  return s;
+}
+
+struct Row {
+  std::string name;
+  double analyze = 0, factorize = 0, solve = 0, backwardError = 0;
+};
+
+// Normwise backward error ||Ax - b|| / (||A|| ||x|| + ||b||) in the max norm.
+void accuracy(const SpMat& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x, Row& row) {
+  const Eigen::VectorXd r = A * x - b;
+  double normA = 0;
+  for (int i = 0; i < A.rows(); ++i) normA = std::max(normA, A.row(i).cwiseAbs().sum());
+  row.backwardError = r.lpNorm<Eigen::Infinity>() /
+                      (normA * x.lpNorm<Eigen::Infinity>() + b.lpNorm<Eigen::Infinity>());
+}
+
+template <class Solver>
+Row eigenSolver(const std::string& name, const SpMat& A, const Eigen::VectorXd& b, int repeat,
+                const std::function<void(Solver&)>& configure = {}) {
+  Row row{name};
+  Solver solver;
+  if (configure) configure(solver);
+  row.analyze = timeIt([&] { solver.analyzePattern(A); }, repeat);
+  row.factorize = timeIt([&] { solver.factorize(A); }, repeat);
+  if (solver.info() != Eigen::Success) {
+    row.name += " (FAILED)";
+    return row;
+  }
+  Eigen::VectorXd x;
+  row.solve = timeIt([&] { x = solver.solve(b); }, repeat);
+  accuracy(A, b, x, row);
+  return row;
+}
+
+Row pfemSolver(LinearSolverType type, const SpMat& A, const Eigen::VectorXd& b, int repeat) {
+  Row row{"pfem " + std::string(linearSolverName(type))};
+  auto solver = makeLinearSolver(type);
+  // Every analysis is followed by one factorization with pivoting (what a remesh costs);
+  // the repeated factorizations afterwards are what a nonlinear iteration costs.
+  row.analyze = timeIt(
+      [&] {
+        solver->analyzePattern(A);
+        solver->factorize(A);
+      },
+      repeat);
+  row.factorize = timeIt([&] { solver->factorize(A); }, repeat);
+  Eigen::VectorXd x(b.size());
+  row.solve = timeIt([&] { solver->solve(b, x); }, repeat);
+  accuracy(A, b, x, row);
+  return row;
+}
+
+void printRows(const std::vector<Row>& rows) {
+  for (const Row& r : rows)
+    std::printf("| %-32s | %9.3f | %9.3f | %7.3f | %8.1e |\n", r.name.c_str(), 1e3 * r.analyze,
+                1e3 * r.factorize, 1e3 * r.solve, r.backwardError);
+}
+
+void solverTables(const std::vector<int>& sizes, int repeat) {
+  for (int perA : sizes) {
+    const System s = assembleSystem(perA, true);
+    std::printf(
+        "\n### a/%d: %d particles, %d nodes in the mesh, %ld unknowns, %ld non-zeros "
+        "(dt = %.2e s)\n\n",
+        perA, s.particles, s.activeNodes, static_cast<long>(s.matrix.rows()),
+        static_cast<long>(s.matrix.nonZeros()), stepFor(perA));
+    std::printf("| solver (unsymmetric, includeInertia yes) | analyze ms | factorize ms | solve ms | backward error |\n");
+    std::printf("|---|---:|---:|---:|---:|\n");
+    std::vector<Row> rows;
+    rows.push_back(pfemSolver(LinearSolverType::klu, s.matrix, s.rhs, repeat));
+    rows.push_back(pfemSolver(LinearSolverType::umfpack, s.matrix, s.rhs, repeat));
+    rows.push_back(pfemSolver(LinearSolverType::sparseLU, s.matrix, s.rhs, repeat));
+    rows.push_back(eigenSolver<Eigen::KLU<SpMat>>("Eigen KLU (klu_factor each time)",
+                                                  s.matrix, s.rhs, repeat));
+    rows.push_back(eigenSolver<Eigen::KLU<SpMat>>(
+        "Eigen KLU, no BTF", s.matrix, s.rhs, repeat,
+        [](Eigen::KLU<SpMat>& k) { k.kluCommon().btf = 0; }));
+    rows.push_back(eigenSolver<Eigen::UmfPackLU<SpMat>>("Eigen UmfPackLU (2 refinements)",
+                                                        s.matrix, s.rhs, repeat));
+    printRows(rows);
+
+    const System sym = assembleSystem(perA, false);
+    std::printf("\n| solver (symmetric, includeInertia no) | analyze ms | factorize ms | solve ms | backward error |\n");
+    std::printf("|---|---:|---:|---:|---:|\n");
+    rows.clear();
+    rows.push_back(pfemSolver(LinearSolverType::klu, sym.matrix, sym.rhs, repeat));
+    rows.push_back(eigenSolver<Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>>>(
+        "Eigen SimplicialLDLT (AMD)", sym.matrix, sym.rhs, repeat));
+    rows.push_back(eigenSolver<Eigen::CholmodDecomposition<SpMat, Eigen::Lower>>(
+        "CHOLMOD simplicial LDLt", sym.matrix, sym.rhs, repeat,
+        [](Eigen::CholmodDecomposition<SpMat, Eigen::Lower>& c) {
+          c.setMode(Eigen::CholmodLDLt);
+        }));
+    printRows(rows);
+  }
+}
+
+struct StepVariant {
+  LinearSolverType linear;
+  NonlinearSolverType nonlinear;
+  Refactorization refactorize;
+};
+
+const char* refactorizeName(Refactorization r) {
+  return r == Refactorization::everyIteration ? "everyIteration"
+         : r == Refactorization::everyStep    ? "everyStep"
+                                              : "whenSlow";
+}
+
+void stepTables(const std::vector<int>& sizes, int steps, bool defaultOnly) {
+  std::printf(
+      "\n### Whole steps: damBreak column from rest, fixed mesh (no remeshing), dt at Courant "
+      "0.5 of sqrt(2 g a), up to %d steps (until an element inverts); CPU ms per step, the "
+      "first step's analysis included; solve() wall time split as StepReport reports it\n\n",
+      steps);
+  std::printf(
+      "| size | linear | nonlinear | refactorize | unknowns | steps | iterations/step | "
+      "factorizations/step | assembly | linear solve | other | step (CPU) |\n");
+  std::printf("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  const std::vector<StepVariant> variants{
+      {LinearSolverType::klu, NonlinearSolverType::anderson, Refactorization::whenSlow},
+      {LinearSolverType::klu, NonlinearSolverType::fixedPoint, Refactorization::whenSlow},
+      {LinearSolverType::klu, NonlinearSolverType::anderson, Refactorization::everyStep},
+      {LinearSolverType::klu, NonlinearSolverType::anderson, Refactorization::everyIteration},
+      {LinearSolverType::klu, NonlinearSolverType::fixedPoint, Refactorization::everyIteration},
+      {LinearSolverType::umfpack, NonlinearSolverType::anderson, Refactorization::whenSlow},
+      {LinearSolverType::umfpack, NonlinearSolverType::anderson, Refactorization::everyIteration},
+      {LinearSolverType::sparseLU, NonlinearSolverType::anderson, Refactorization::whenSlow},
+      {LinearSolverType::sparseLU, NonlinearSolverType::anderson,
+       Refactorization::everyIteration},
+  };
+  const StepSettings defaults;
+  for (int perA : sizes)
+    for (const StepVariant& v : variants) {
+      if (defaultOnly && (v.linear != defaults.linearSolver ||
+                          v.nonlinear != defaults.nonlinearSolver ||
+                          v.refactorize != defaults.refactorize))
+        continue;
+      CaseState state = damBreakColumn(perA);
+      StepSettings settings;
+      settings.linearSolver = v.linear;
+      settings.nonlinearSolver = v.nonlinear;
+      settings.refactorize = v.refactorize;
+      PfemStepSolver solver(settings, water());
+      const double dt = stepFor(perA);
+      double assembly = 0, linear = 0, other = 0, cpu = 0;
+      long iterations = 0, factorizations = 0;
+      int done = 0, unknowns = 0;
+      for (int step = 0; step < steps; ++step) {
+        const double start = cpuSeconds();
+        const StepReport r =
+            solver.solve(state.nodes, state.triangles, dt, Vector(0, -g), step == 0);
+        cpu += cpuSeconds() - start;
+        if (!r.converged) break;  // the fixed mesh has tangled: the end of this run
+        assembly += r.assemblySeconds;
+        linear += r.linearSolveSeconds;
+        other += r.otherSeconds;
+        iterations += r.iterations;
+        factorizations += r.factorizations;
+        unknowns = r.unknowns;
+        ++done;
+        for (std::size_t n = 0; n < state.nodes.size(); ++n)
+          state.nodes.x[n] += dt * state.nodes.u[n];
+      }
+      if (done == 0) continue;
+      const double per = 1e3 / done;
+      std::printf("| a/%d | %s | %s | %s | %d | %d | %.2f | %.2f | %.3f | %.3f | %.3f | %.3f |\n",
+                  perA, std::string(linearSolverName(v.linear)).c_str(),
+                  v.nonlinear == NonlinearSolverType::anderson ? "anderson" : "fixedPoint",
+                  refactorizeName(v.refactorize), unknowns, done, double(iterations) / done,
+                  double(factorizations) / done, assembly * per, linear * per, other * per,
+                  cpu * per);
+    }
+}
+
+std::vector<int> parseSizes(const char* text) {
+  std::vector<int> sizes;
+  for (const char* p = text; *p;) {
+    sizes.push_back(std::atoi(p));
+    while (*p && *p != ',') ++p;
+    if (*p == ',') ++p;
+  }
+  return sizes;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes{8, 16, 32, 64};
+  int repeat = 15, steps = 40;
+  bool onlySteps = false, defaultOnly = false;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = parseSizes(argv[++i]);
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--onlySteps")) onlySteps = true;
+    else if (!std::strcmp(argv[i], "--defaultOnly")) defaultOnly = onlySteps = true;
+    else {
+      std::fprintf(stderr,
+                   "usage: linearSolverBenchmark [--sizes 8,16,32,64] [--repeat 15] "
+                   "[--steps 40] [--onlySteps] [--defaultOnly]\n");
+      return 1;
+    }
+  }
+  if (!onlySteps) solverTables(sizes, repeat);
+  stepTables(sizes, steps, defaultOnly);
+  return 0;
+}

@@ -1,0 +1,201 @@
+#include "fem/SystemAssembler.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace pfem::fem {
+
+void SystemAssembler::buildPattern(const DofNumbering& dofs,
+                                   const std::vector<Triangle>& triangles) {
+  const std::size_t nodeCount = dofs.nodeCount();
+  elements_ = triangles;
+
+  // Neighbours of each node (itself included), sorted, in compressed rows.
+  std::vector<int> start(nodeCount + 1, 0);
+  for (const Triangle& t : triangles)
+    for (int a : t) start[a + 1] += nodesPerElement;
+  for (std::size_t n = 0; n < nodeCount; ++n) start[n + 1] += start[n];
+  std::vector<int> neighbours(start[nodeCount]);
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const Triangle& t : triangles)
+      for (int a : t)
+        for (int b : t) neighbours[fill[a]++] = b;
+  }
+  std::vector<int> count(nodeCount, 0);  // distinct neighbours
+  for (std::size_t n = 0; n < nodeCount; ++n) {
+    auto first = neighbours.begin() + start[n];
+    auto last = neighbours.begin() + start[n + 1];
+    std::sort(first, last);
+    count[n] = static_cast<int>(std::unique(first, last) - first);
+  }
+
+  auto freeCount = [&](int node) {
+    int c = 0;
+    for (int k = 0; k < dofsPerNode; ++k) c += dofs.dof(node, k) >= 0;
+    return c;
+  };
+  // rowsBefore[start[n] + k]: rows that the neighbours before the k-th put in a column of n.
+  std::vector<int> rowsBefore(neighbours.size());
+  std::vector<int> columnLength(nodeCount, 0);
+  for (std::size_t n = 0; n < nodeCount; ++n) {
+    int rows = 0;
+    for (int k = 0; k < count[n]; ++k) {
+      rowsBefore[start[n] + k] = rows;
+      rows += freeCount(neighbours[start[n] + k]);
+    }
+    columnLength[n] = rows;
+  }
+
+  // Columns follow the equation numbers: nodes in order, components in order.
+  const int size = dofs.size();
+  matrix_.resize(size, size);
+  std::vector<int> outer(size + 1, 0);
+  for (std::size_t n = 0; n < nodeCount; ++n)
+    for (int j = 0; j < dofsPerNode; ++j)
+      if (const int column = dofs.dof(n, j); column >= 0) outer[column + 1] = columnLength[n];
+  for (int c = 0; c < size; ++c) outer[c + 1] += outer[c];
+  // One value more than the pattern holds: the slot of every constrained entry, so that the
+  // scatter in assemble() needs no branch. The outer indices end before it, so the matrix
+  // (nonZeros(), products, the solvers) never sees it.
+  matrix_.resizeNonZeros(outer[size] + 1);
+  trashSlot_ = outer[size];
+  std::copy(outer.begin(), outer.end(), matrix_.outerIndexPtr());
+  int* inner = matrix_.innerIndexPtr();
+  for (std::size_t n = 0; n < nodeCount; ++n)
+    for (int j = 0; j < dofsPerNode; ++j) {
+      const int column = dofs.dof(n, j);
+      if (column < 0) continue;
+      int position = outer[column];
+      for (int k = 0; k < count[n]; ++k) {
+        const int neighbour = neighbours[start[n] + k];
+        for (int i = 0; i < dofsPerNode; ++i)
+          if (const int row = dofs.dof(neighbour, i); row >= 0) inner[position++] = row;
+      }
+    }
+  std::fill_n(matrix_.valuePtr(), matrix_.nonZeros() + 1, 0.0);
+  rhs_.setZero(size + 1);  // the last entry takes the constrained rows
+
+  // Element slots.
+  slots_.resize(triangles.size());
+  rows_.resize(triangles.size());
+  for (std::size_t e = 0; e < triangles.size(); ++e) {
+    const Triangle& t = triangles[e];
+    for (int a = 0; a < nodesPerElement; ++a)
+      for (int i = 0; i < dofsPerNode; ++i) {
+        const int row = dofs.dof(t[a], i);
+        rows_[e][localDof(a, i)] = row >= 0 ? row : size;
+      }
+    for (int b = 0; b < nodesPerElement; ++b) {
+      const int nb = t[b];
+      for (int a = 0; a < nodesPerElement; ++a) {
+        const int na = t[a];
+        const int* first = neighbours.data() + start[nb];
+        const int k = static_cast<int>(std::find(first, first + count[nb], na) - first);
+        for (int j = 0; j < dofsPerNode; ++j) {
+          const int column = dofs.dof(nb, j);
+          int rank = 0;  // free components of na before i
+          for (int i = 0; i < dofsPerNode; ++i) {
+            const int row = dofs.dof(na, i);
+            int& slot = slots_[e][localDof(a, i) + localDof(b, j) * dofsPerElement];
+            slot = (row >= 0 && column >= 0) ? outer[column] + rowsBefore[start[nb] + k] + rank
+                                             : trashSlot_;
+            rank += row >= 0;
+          }
+        }
+      }
+    }
+  }
+}
+
+long SystemAssembler::assemble(const std::vector<Vector>& positions,
+                               const std::vector<Vector>& oldVelocity,
+                               std::span<const double> elementDensity,
+                               std::span<const double> elementViscosity,
+                               const AssemblyParameters& parameters) {
+  if (elementDensity.size() != elements_.size() || elementViscosity.size() != elements_.size())
+    throw std::logic_error("SystemAssembler::assemble: one density and viscosity per element");
+  double* values = matrix_.valuePtr();
+  std::fill_n(values, matrix_.nonZeros() + 1, 0.0);
+  rhs_.setZero();
+  double* rhs = rhs_.data();
+
+  ElementGeometry geometry;
+  ElementCoefficients coefficients;
+  coefficients.dt = parameters.dt;
+  coefficients.inertiaInStabilization = parameters.inertiaInStabilization;
+  ElementMatrix K;
+  ElementVector f;
+  ElementPositions x;
+  ElementVelocities uOld;
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    const Triangle& t = elements_[e];
+    for (int a = 0; a < nodesPerElement; ++a) {
+      x[a] = positions[t[a]];
+      uOld[a] = oldVelocity[t[a]];
+    }
+    if (!computeGeometry(x, geometry)) return static_cast<long>(e);
+    coefficients.density = elementDensity[e];
+    coefficients.viscosity = elementViscosity[e];
+    coefficients.tau = stabilizationTau(parameters.tauFactor, coefficients.density,
+                                        coefficients.viscosity, parameters.dt,
+                                        elementSize(geometry));
+    computeElementSystem(geometry, coefficients, parameters.bodyForce, uOld, K, f);
+
+    const int* slot = slots_[e].data();
+    const double* k = K.data();
+#pragma GCC unroll 81
+    for (int s = 0; s < dofsPerElement * dofsPerElement; ++s) values[slot[s]] += k[s];
+    const int* row = rows_[e].data();
+    for (int r = 0; r < dofsPerElement; ++r) rhs[row[r]] += f[r];
+  }
+  values[trashSlot_] = 0.0;
+  return -1;
+}
+
+long SystemAssembler::residual(const std::vector<Vector>& positions,
+                               const std::vector<Vector>& oldVelocity,
+                               std::span<const double> elementDensity,
+                               std::span<const double> elementViscosity,
+                               const AssemblyParameters& parameters, const Eigen::VectorXd& y,
+                               Eigen::VectorXd& r) {
+  const Eigen::Index size = rhs_.size() - 1;
+  if (y.size() != size || elementDensity.size() != elements_.size() ||
+      elementViscosity.size() != elements_.size())
+    throw std::logic_error("SystemAssembler::residual: sizes do not match the pattern");
+  values_.resize(size + 1);
+  values_.head(size) = y;
+  values_[size] = 0.0;
+  rhs_.setZero();  // accumulates r (its last entry takes the constrained rows)
+  double* out = rhs_.data();
+
+  ElementGeometry geometry;
+  ElementCoefficients coefficients;
+  coefficients.dt = parameters.dt;
+  coefficients.inertiaInStabilization = parameters.inertiaInStabilization;
+  ElementVector local, elementResidual;
+  ElementPositions x;
+  ElementVelocities uOld;
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    const Triangle& t = elements_[e];
+    for (int a = 0; a < nodesPerElement; ++a) {
+      x[a] = positions[t[a]];
+      uOld[a] = oldVelocity[t[a]];
+    }
+    if (!computeGeometry(x, geometry)) return static_cast<long>(e);
+    coefficients.density = elementDensity[e];
+    coefficients.viscosity = elementViscosity[e];
+    coefficients.tau = stabilizationTau(parameters.tauFactor, coefficients.density,
+                                        coefficients.viscosity, parameters.dt,
+                                        elementSize(geometry));
+    const int* row = rows_[e].data();
+    for (int k = 0; k < dofsPerElement; ++k) local[k] = values_[row[k]];
+    computeElementResidual(geometry, coefficients, parameters.bodyForce, uOld, local,
+                           elementResidual);
+    for (int k = 0; k < dofsPerElement; ++k) out[row[k]] += elementResidual[k];
+  }
+  r = rhs_.head(size);
+  return -1;
+}
+
+}  // namespace pfem::fem

@@ -1,0 +1,66 @@
+#pragma once
+// Assembly of the monolithic step system A y = f straight into a fixed sparse pattern.
+//
+// The connectivity is fixed between remeshes (DESIGN.md section 7), so buildPattern() runs
+// once per mesh: it lays out the compressed column-major matrix (int indices, as the
+// direct solvers expect) and records, for every element, the position in the value array
+// of each of its dofsPerElement^2 local entries. assemble() then only zeroes the values and
+// adds each element matrix through those positions: no triplets, no search, no allocation.
+#include <span>
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "fem/DofNumbering.hpp"
+
+namespace pfem::fem {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+struct AssemblyParameters {
+  double dt = 0.0;
+  Vector bodyForce = Vector::Zero();  // b = g - a_ground(t)
+  double tauFactor = 1.0;
+  bool inertiaInStabilization = true;
+};
+
+class SystemAssembler {
+ public:
+  // Pattern of the matrix for this numbering and mesh: every pair of unknowns of two nodes
+  // that share a triangle (a node with itself included).
+  void buildPattern(const DofNumbering& dofs, const std::vector<Triangle>& triangles);
+
+  // Assembles the matrix values and the right-hand side on the configuration `positions`
+  // (all nodes, indexed like Nodes), with u^n = `oldVelocity` and one density and
+  // viscosity per element. Returns -1, or the index of the first element whose area is not
+  // positive there (inverted or degenerate: the configuration is not admissible).
+  long assemble(const std::vector<Vector>& positions, const std::vector<Vector>& oldVelocity,
+                std::span<const double> elementDensity, std::span<const double> elementViscosity,
+                const AssemblyParameters& parameters);
+
+  // r = f - A y on the configuration `positions`, element by element without forming A
+  // (the same arguments as assemble()). Returns like assemble().
+  long residual(const std::vector<Vector>& positions, const std::vector<Vector>& oldVelocity,
+                std::span<const double> elementDensity, std::span<const double> elementViscosity,
+                const AssemblyParameters& parameters, const Eigen::VectorXd& y,
+                Eigen::VectorXd& r);
+
+  const SparseMatrix& matrix() const { return matrix_; }
+  Eigen::Map<const Eigen::VectorXd> rhs() const { return {rhs_.data(), rhs_.size() - 1}; }
+  std::size_t elementCount() const { return elements_.size(); }
+  const std::vector<Triangle>& elements() const { return elements_; }
+
+ private:
+  SparseMatrix matrix_;
+  Eigen::VectorXd rhs_{1};  // one entry more: where every constrained local row goes
+  Eigen::VectorXd values_;  // y with a trailing 0 (the value of every constrained entry)
+  int trashSlot_ = 0;
+  std::vector<Triangle> elements_;
+  // Per element: value-array position of local entry (row r, column c) at r + c*dofsPerElement
+  // (the element matrix's own column-major order); trashSlot_ when the row or column is
+  // constrained.
+  std::vector<std::array<int, dofsPerElement * dofsPerElement>> slots_;
+  std::vector<std::array<int, dofsPerElement>> rows_;  // equation of each local row, or size
+};
+
+}  // namespace pfem::fem

@@ -1,0 +1,39 @@
+// Dam break (tutorials/damBreak) against Martin & Moyce (1952): relative RMS error of the
+// front Z over the measured points with T in [0.8, 3.3], after the best single delay
+// dT in [0, 0.3], below 4%; maximum volume drift below 1%.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+
+#include "support/CaseRunner.hpp"
+
+using pfem::test::CaseRunner;
+
+// Disabled while issue #3 is open: the front passes (3.1% after dT = 0.19 at a/16) but the
+// maximum volume drift is 5-10% (alpha-shape losses where the front thins, and an
+// O(dt^2) gain of the n+1 divergence in straining flow); the target stays 1%.
+TEST(DamBreak, DISABLED_FrontFollowsMartinMoyceAndVolumeIsKept) {
+  CaseRunner c("damBreak");
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+  const auto compare = c.run("compareFront", "-length 0.05715");
+  ASSERT_EQ(compare.exitStatus, 0) << compare.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(compare.output, m,
+                                std::regex("after delay dT = ([0-9.]+): ([0-9.]+)%")))
+      << compare.output;
+  const double delay = std::stod(m[1]), error = std::stod(m[2]) / 100;
+  RecordProperty("frontError", std::to_string(error));
+  RecordProperty("delay", std::to_string(delay));
+  EXPECT_LT(error, 0.04) << compare.output;
+  EXPECT_GE(delay, 0.0);
+  EXPECT_LE(delay, 0.3);
+
+  const auto volume = CaseRunner::table(c.dir() / "postProcessing/volume/0/volume.dat");
+  ASSERT_FALSE(volume.empty());
+  double drift = 0;
+  for (const auto& row : volume) drift = std::max(drift, std::abs(row[2]));
+  EXPECT_LT(drift, 0.01);
+}

@@ -1,0 +1,47 @@
+// Water at rest for 1 s (tutorials/hydrostaticTank): exact hydrostatic pressure, no
+// spurious motion, no volume drift. Issue #3's tolerances: bed pressure error < 1% of
+// rho g H, max |u| < 1e-3 sqrt(g H), volume drift < 0.1%.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/CaseFiles.hpp"
+#include "io/TimeNames.hpp"
+#include "support/CaseRunner.hpp"
+
+using namespace pfem;
+using pfem::test::CaseRunner;
+
+TEST(HydrostaticTank, PressureIsHydrostaticAndWaterStaysAtRest) {
+  CaseRunner c("hydrostaticTank");
+  c.setEntry("system/blockPfemMeshDict", "spacing", "0.01");  // H/10 keeps the test quick
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+
+  const auto times = listTimeFolders(c.dir());
+  ASSERT_GE(times.size(), 2u);
+  EXPECT_DOUBLE_EQ(times.back().value, 1.0);
+  const CaseState end = readTimeFolder(times.back().path);
+  const double rho = 1000, g = 9.81, H = 0.1;
+  double bedError = 0, maxSpeed = 0, maxPressureError = 0;
+  for (std::size_t i = 0; i < end.nodes.size(); ++i) {
+    const double y = end.nodes.x[i].y();
+    if (end.nodes.isWall(i) && std::abs(y) < 1e-12 && end.nodes.x[i].x() > 1e-9 &&
+        end.nodes.x[i].x() < 0.1 - 1e-9)
+      bedError = std::max(bedError, std::abs(end.nodes.p[i] - rho * g * H));
+    if (!end.nodes.isWall(i)) {
+      maxSpeed = std::max(maxSpeed, end.nodes.u[i].norm());
+      maxPressureError = std::max(maxPressureError, std::abs(end.nodes.p[i] - rho * g * (H - y)));
+    }
+  }
+  EXPECT_LT(bedError, 0.01 * rho * g * H);
+  EXPECT_LT(maxPressureError, 0.01 * rho * g * H);
+  EXPECT_LT(maxSpeed, 1e-3 * std::sqrt(g * H));
+
+  const auto volume = CaseRunner::table(c.dir() / "postProcessing/volume/0/volume.dat");
+  ASSERT_FALSE(volume.empty());
+  double drift = 0;
+  for (const auto& row : volume) drift = std::max(drift, std::abs(row[2]));
+  EXPECT_LT(drift, 1e-3);
+}

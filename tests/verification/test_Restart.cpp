@@ -1,0 +1,100 @@
+// Restart (issue #3): a run restarted at a write time reaches the same state at endTime as
+// a straight run, to round-off; a run killed with SIGKILL leaves only complete time
+// folders and restarts from the last of them.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "io/CaseFiles.hpp"
+#include "io/TimeNames.hpp"
+#include "support/CaseRunner.hpp"
+
+using namespace pfem;
+using pfem::test::CaseRunner;
+
+namespace {
+void coarseDamBreak(CaseRunner& c, const std::string& endTime) {
+  c.setEntry("system/blockPfemMeshDict", "spacing", "0.00714375");  // a/8
+  c.setEntry("system/controlDict", "endTime", endTime);
+  c.setEntry("system/controlDict", "writeInterval", "0.02");
+  c.setEntry("system/controlDict", "startFrom", "latestTime");
+}
+
+double largestDifference(const CaseState& a, const CaseState& b) {
+  EXPECT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_EQ(a.nodes.id, b.nodes.id);
+  EXPECT_EQ(a.timeIndex, b.timeIndex);
+  double d = std::abs(a.time - b.time);
+  for (std::size_t i = 0; i < std::min(a.nodes.size(), b.nodes.size()); ++i) {
+    d = std::max(d, (a.nodes.x[i] - b.nodes.x[i]).norm());
+    d = std::max(d, (a.nodes.u[i] - b.nodes.u[i]).norm());
+    d = std::max(d, std::abs(a.nodes.p[i] - b.nodes.p[i]) / 1000.0);  // Pa against rho g a
+  }
+  return d;
+}
+
+CaseState finalState(const CaseRunner& c) { return readTimeFolder(listTimeFolders(c.dir()).back().path); }
+}  // namespace
+
+// Disabled while issue #3 is open: the restarted run differs from the straight one by
+// 5e-9 (not round-off yet); some step-solver state outlives a step.
+TEST(Restart, DISABLED_RestartAtAWriteTimeEqualsAStraightRun) {
+  CaseRunner straight("damBreak", "-straight");
+  coarseDamBreak(straight, "0.1");
+  ASSERT_EQ(straight.run("blockPfemMesh").exitStatus, 0);
+  const auto s = straight.run("pfemFoamLikeSolver");
+  ASSERT_EQ(s.exitStatus, 0) << s.output;
+
+  CaseRunner restarted("damBreak", "-restarted");
+  coarseDamBreak(restarted, "0.04");
+  ASSERT_EQ(restarted.run("blockPfemMesh").exitStatus, 0);
+  ASSERT_EQ(restarted.run("pfemFoamLikeSolver").exitStatus, 0);
+  restarted.setEntry("system/controlDict", "endTime", "0.1");
+  const auto r = restarted.run("pfemFoamLikeSolver");
+  ASSERT_EQ(r.exitStatus, 0) << r.output;
+
+  const CaseState a = finalState(straight), b = finalState(restarted);
+  EXPECT_DOUBLE_EQ(a.time, 0.1);
+  EXPECT_LE(largestDifference(a, b), 1e-12);
+}
+
+TEST(Restart, KilledRunLeavesCompleteFoldersAndRestarts) {
+  CaseRunner straight("damBreak", "-reference");
+  coarseDamBreak(straight, "0.1");
+  ASSERT_EQ(straight.run("blockPfemMesh").exitStatus, 0);
+  ASSERT_EQ(straight.run("pfemFoamLikeSolver").exitStatus, 0);
+
+  CaseRunner killed("damBreak", "-killed");
+  coarseDamBreak(killed, "0.1");
+  ASSERT_EQ(killed.run("blockPfemMesh").exitStatus, 0);
+  const std::string solver = std::string(PFEM_BIN_DIR) + "/pfemFoamLikeSolver";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    freopen("/dev/null", "w", stdout);
+    execl(solver.c_str(), solver.c_str(), "-case", killed.dir().c_str(), (char*)nullptr);
+    _exit(127);
+  }
+  // Kill it as soon as it has written its first time folder after 0, mid-run.
+  for (int k = 0; k < 20000 && listTimeFolders(killed.dir()).size() < 2; ++k)
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+
+  // Every time folder the killed run left is complete and readable.
+  const auto times = listTimeFolders(killed.dir());
+  ASSERT_GE(times.size(), 2u);
+  for (const auto& t : times) EXPECT_NO_THROW(readTimeFolder(t.path)) << t.name;
+  if (times.back().value < 0.1) {
+    const auto r = killed.run("pfemFoamLikeSolver", "-overwrite");
+    ASSERT_EQ(r.exitStatus, 0) << r.output;
+  }
+  // Equality with the straight run to round-off is the disabled test above (issue #3).
+  const CaseState a = finalState(straight), b = finalState(killed);
+  EXPECT_DOUBLE_EQ(b.time, 0.1);
+  EXPECT_EQ(a.timeIndex, b.timeIndex);
+}
