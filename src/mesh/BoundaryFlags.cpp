@@ -7,23 +7,29 @@
 
 namespace pfem {
 
+namespace {
+// Node -> triangle incidence in compressed rows (the triangles of node i are
+// incident[start[i] .. start[i+1])): two passes over the triangles, no per-node containers.
+void triangleIncidence(std::size_t n, const std::vector<Triangle>& triangles,
+                       std::vector<int>& start, std::vector<int>& incident) {
+  start.assign(n + 1, 0);
+  for (const Triangle& t : triangles)
+    for (int v : t) ++start[v + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  incident.resize(start[n]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int v : triangles[t]) incident[fill[v]++] = int(t);
+}
+}  // namespace
+
 void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles) {
   const std::size_t n = nodes.size();
   constexpr std::uint8_t meshFlags =
       NodeFlag::freeSurface | NodeFlag::isolated | NodeFlag::interface;
 
-  // Node -> triangle incidence in compressed rows: two passes over the triangles, no
-  // per-node containers.
-  std::vector<int> start(n + 1, 0);
-  for (const Triangle& t : triangles)
-    for (int v : t) ++start[v + 1];
-  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<int> incident(start[n]);
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (std::size_t t = 0; t < triangles.size(); ++t)
-      for (int v : triangles[t]) incident[fill[v]++] = int(t);
-  }
+  std::vector<int> start, incident;
+  triangleIncidence(n, triangles, start, incident);
 
   // The triangles are counter-clockwise, so an edge shared by two triangles runs i -> j
   // in one and j -> i in the other. Around node i, each triangle (i, next, previous)
@@ -71,19 +77,9 @@ void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles) {
 namespace pfem {
 
 std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangles) {
-  // Node -> triangles incidence, to ask whether a particle shares a wall node with
-  // another of its triangles.
-  const std::size_t n = nodes.size();
-  std::vector<int> start(n + 1, 0);
-  for (const Triangle& t : triangles)
-    for (int v : t) ++start[v + 1];
-  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<int> incident(start[n]);
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (std::size_t t = 0; t < triangles.size(); ++t)
-      for (int v : triangles[t]) incident[fill[v]++] = int(t);
-  }
+  // To ask whether a particle shares a wall node with another of its triangles.
+  std::vector<int> start, incident;
+  triangleIncidence(nodes.size(), triangles, start, incident);
   auto sharedElsewhere = [&](int particle, int wallNode, std::size_t self) {
     for (int k = start[particle]; k < start[particle + 1]; ++k) {
       if (std::size_t(incident[k]) == self) continue;

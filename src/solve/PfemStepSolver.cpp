@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <cstdio>
+#include <cstdlib>
 #include <unordered_map>
 
 #include "core/InputError.hpp"
@@ -184,6 +186,7 @@ struct PfemStepSolver::Impl {
   // wrote them (particle motion may stop a particle at a wall): it starts the iteration a
   // step's change in acceleration from the solution instead of a whole step's acceleration.
   void extrapolate(const Nodes& nodes, double dt) {
+    if (getenv("PFEM_DBG")) fprintf(stderr, "extrap lastDt %g ids %zu/%zu same %d\n", lastDt, history.id.size(), nodes.id.size(), int(history.id == nodes.id));
     if (!(lastDt > 0)) return;
     const double ratio = dt / lastDt;
     const bool sameOrder = history.id == nodes.id;
@@ -326,7 +329,7 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
   }
   m.startVelocity = nodes.u;
   m.startPressure = nodes.p;
-  m.extrapolate(nodes, dt);
+  if (!getenv("PFEM_NOEXTRAP")) m.extrapolate(nodes, dt);
   m.computeScale(nodes, dt, bodyForce);
 
   const fem::AssemblyParameters parameters{dt, bodyForce, m.settings.tauFactor,
