@@ -9,6 +9,11 @@
 // Times are CPU time of this thread (the machine is shared), the median of `repeat` runs.
 // "analyze" runs once per mesh (ordering and symbolic analysis), "factorize" once per
 // nonlinear iteration at most, "solve" once per iteration.
+#include <Eigen/CholmodSupport>
+#include <Eigen/KLUSupport>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+#include <Eigen/UmfPackSupport>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,12 +23,6 @@
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <Eigen/CholmodSupport>
-#include <Eigen/KLUSupport>
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseLU>
-#include <Eigen/UmfPackSupport>
 
 #include "fem/LatticeTank.hpp"
 #include "fem/SystemAssembler.hpp"
@@ -172,25 +171,31 @@ void solverTables(const std::vector<int>& sizes, int repeat) {
         "(dt = %.2e s)\n\n",
         perA, s.particles, s.activeNodes, static_cast<long>(s.matrix.rows()),
         static_cast<long>(s.matrix.nonZeros()), stepFor(perA));
-    std::printf("| solver (unsymmetric, includeInertia yes) | analyze ms | factorize ms | solve ms | backward error |\n");
+    std::printf(
+        "| solver (unsymmetric, includeInertia yes) | analyze ms | factorize ms | solve ms | "
+        "backward error |\n");
     std::printf("|---|---:|---:|---:|---:|\n");
     std::vector<Row> rows;
+    rows.push_back(pfemSolver(LinearSolverType::staticPivotLU, s.matrix, s.rhs, repeat));
     rows.push_back(pfemSolver(LinearSolverType::klu, s.matrix, s.rhs, repeat));
     rows.push_back(pfemSolver(LinearSolverType::umfpack, s.matrix, s.rhs, repeat));
     rows.push_back(pfemSolver(LinearSolverType::sparseLU, s.matrix, s.rhs, repeat));
-    rows.push_back(eigenSolver<Eigen::KLU<SpMat>>("Eigen KLU (klu_factor each time)",
-                                                  s.matrix, s.rhs, repeat));
-    rows.push_back(eigenSolver<Eigen::KLU<SpMat>>(
-        "Eigen KLU, no BTF", s.matrix, s.rhs, repeat,
-        [](Eigen::KLU<SpMat>& k) { k.kluCommon().btf = 0; }));
-    rows.push_back(eigenSolver<Eigen::UmfPackLU<SpMat>>("Eigen UmfPackLU (2 refinements)",
-                                                        s.matrix, s.rhs, repeat));
+    rows.push_back(eigenSolver<Eigen::KLU<SpMat>>("Eigen KLU (klu_factor each time)", s.matrix,
+                                                  s.rhs, repeat));
+    rows.push_back(
+        eigenSolver<Eigen::KLU<SpMat>>("Eigen KLU, no BTF", s.matrix, s.rhs, repeat,
+                                       [](Eigen::KLU<SpMat>& k) { k.kluCommon().btf = 0; }));
+    rows.push_back(eigenSolver<Eigen::UmfPackLU<SpMat>>("Eigen UmfPackLU (2 refinements)", s.matrix,
+                                                        s.rhs, repeat));
     printRows(rows);
 
     const System sym = assembleSystem(perA, false);
-    std::printf("\n| solver (symmetric, includeInertia no) | analyze ms | factorize ms | solve ms | backward error |\n");
+    std::printf(
+        "\n| solver (symmetric, includeInertia no) | analyze ms | factorize ms | solve ms | "
+        "backward error |\n");
     std::printf("|---|---:|---:|---:|---:|\n");
     rows.clear();
+    rows.push_back(pfemSolver(LinearSolverType::staticPivotLU, sym.matrix, sym.rhs, repeat));
     rows.push_back(pfemSolver(LinearSolverType::klu, sym.matrix, sym.rhs, repeat));
     rows.push_back(eigenSolver<Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>>>(
         "Eigen SimplicialLDLT (AMD)", sym.matrix, sym.rhs, repeat));
@@ -226,6 +231,10 @@ void stepTables(const std::vector<int>& sizes, int steps, bool defaultOnly) {
       "factorizations/step | assembly | linear solve | other | step (CPU) |\n");
   std::printf("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   const std::vector<StepVariant> variants{
+      {LinearSolverType::staticPivotLU, NonlinearSolverType::anderson, Refactorization::whenSlow},
+      {LinearSolverType::staticPivotLU, NonlinearSolverType::anderson, Refactorization::everyStep},
+      {LinearSolverType::staticPivotLU, NonlinearSolverType::anderson,
+       Refactorization::everyIteration},
       {LinearSolverType::klu, NonlinearSolverType::anderson, Refactorization::whenSlow},
       {LinearSolverType::klu, NonlinearSolverType::fixedPoint, Refactorization::whenSlow},
       {LinearSolverType::klu, NonlinearSolverType::anderson, Refactorization::everyStep},
@@ -234,15 +243,14 @@ void stepTables(const std::vector<int>& sizes, int steps, bool defaultOnly) {
       {LinearSolverType::umfpack, NonlinearSolverType::anderson, Refactorization::whenSlow},
       {LinearSolverType::umfpack, NonlinearSolverType::anderson, Refactorization::everyIteration},
       {LinearSolverType::sparseLU, NonlinearSolverType::anderson, Refactorization::whenSlow},
-      {LinearSolverType::sparseLU, NonlinearSolverType::anderson,
-       Refactorization::everyIteration},
+      {LinearSolverType::sparseLU, NonlinearSolverType::anderson, Refactorization::everyIteration},
   };
   const StepSettings defaults;
   for (int perA : sizes)
     for (const StepVariant& v : variants) {
-      if (defaultOnly && (v.linear != defaults.linearSolver ||
-                          v.nonlinear != defaults.nonlinearSolver ||
-                          v.refactorize != defaults.refactorize))
+      if (defaultOnly &&
+          (v.linear != defaults.linearSolver || v.nonlinear != defaults.nonlinearSolver ||
+           v.refactorize != defaults.refactorize))
         continue;
       CaseState state = damBreakColumn(perA);
       StepSettings settings;
@@ -298,11 +306,16 @@ int main(int argc, char** argv) {
   int repeat = 15, steps = 40;
   bool onlySteps = false, defaultOnly = false;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = parseSizes(argv[++i]);
-    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) steps = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--onlySteps")) onlySteps = true;
-    else if (!std::strcmp(argv[i], "--defaultOnly")) defaultOnly = onlySteps = true;
+    if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
+      sizes = parseSizes(argv[++i]);
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc)
+      repeat = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc)
+      steps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--onlySteps"))
+      onlySteps = true;
+    else if (!std::strcmp(argv[i], "--defaultOnly"))
+      defaultOnly = onlySteps = true;
     else {
       std::fprintf(stderr,
                    "usage: linearSolverBenchmark [--sizes 8,16,32,64] [--repeat 15] "

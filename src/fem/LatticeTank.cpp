@@ -21,10 +21,10 @@ CaseState makeLatticeTank(const LatticeTankOptions& o) {
   std::map<std::pair<int, int>, int> index;  // lattice (i, j) -> node
   auto add = [&](int i, int j, bool wall) {
     if (index.count({i, j})) return;
-    index[{i, j}] = static_cast<int>(nodes.add(
-        Vector(i * h, j * h), wall ? Vector::Zero() : o.velocity, h,
-        static_cast<std::int64_t>(nodes.size()), wall ? -1 : 0, wall ? 0 : -1,
-        wall ? NodeFlag::wall : std::uint8_t{0}));
+    index[{i, j}] =
+        static_cast<int>(nodes.add(Vector(i * h, j * h), wall ? Vector::Zero() : o.velocity, h,
+                                   static_cast<std::int64_t>(nodes.size()), wall ? -1 : 0,
+                                   wall ? 0 : -1, wall ? NodeFlag::wall : std::uint8_t{0}));
   };
   // Wall nodes along the wall polyline (left wall down, bottom, right wall up).
   for (int j = o.wallRows; j >= 1; --j) add(0, j, true);

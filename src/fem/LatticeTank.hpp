@@ -16,13 +16,13 @@
 namespace pfem::fem {
 
 struct LatticeTankOptions {
-  int columns = 4;            // particle columns: the fluid is columns * spacing wide
-  int rows = 4;               // particle rows: the fluid is rows * spacing high
-  double spacing = 0.1;       // h
-  int tankColumns = 5;        // tank width in lattice cells (>= columns + 1)
-  int wallRows = 4;           // side walls reach wallRows * spacing
-  double jitter = 0.0;        // interior particles moved by up to jitter * h in x and y (< 0.25)
-  std::uint32_t seed = 1;     // of the jitter
+  int columns = 4;         // particle columns: the fluid is columns * spacing wide
+  int rows = 4;            // particle rows: the fluid is rows * spacing high
+  double spacing = 0.1;    // h
+  int tankColumns = 5;     // tank width in lattice cells (>= columns + 1)
+  int wallRows = 4;        // side walls reach wallRows * spacing
+  double jitter = 0.0;     // interior particles moved by up to jitter * h in x and y (< 0.25)
+  std::uint32_t seed = 1;  // of the jitter
   Vector velocity = Vector::Zero();  // initial velocity of the particles
 };
 

@@ -89,8 +89,8 @@ void addPressureStabilization(const ElementGeometry& g, const ElementCoefficient
   }
 }
 
-void addBodyForce(const ElementGeometry& g, const ElementCoefficients& c,
-                  const Vector& bodyForce, ElementVector& f) {
+void addBodyForce(const ElementGeometry& g, const ElementCoefficients& c, const Vector& bodyForce,
+                  ElementVector& f) {
   const double s = c.density * g.measure * nodeShare;
   for (int a = 0; a < nodesPerElement; ++a)
     for (int i = 0; i < dim; ++i) f(localDof(a, i)) += s * bodyForce[i];
@@ -123,8 +123,7 @@ void computeElementSystem(const ElementGeometry& g, const ElementCoefficients& c
       for (int j = 0; j < dim; ++j) {
 #pragma GCC unroll 4
         for (int i = 0; i < dim; ++i)
-          K(localDof(a, i), localDof(b, j)) =
-              viscous * gb[i] * ga[j] + (i == j ? diagonal : 0.0);
+          K(localDof(a, i), localDof(b, j)) = viscous * gb[i] * ga[j] + (i == j ? diagonal : 0.0);
         K(localDof(a, pressureComponent), localDof(b, j)) = coupling * gb[j] + inertia * ga[j];
       }
       for (int i = 0; i < dim; ++i)
@@ -168,9 +167,10 @@ void computeElementResidual(const ElementGeometry& g, const ElementCoefficients&
     const Vector& ga = g.gradients[a];
     const Vector u = y.segment<dim>(localDof(a, 0));
     // f - K y for the momentum rows: mass (u^n - u) + force b - 2 A eta D ∇N_a - coupling ∂N_a Σp.
-    r.segment<dim>(localDof(a, 0)) = mass * (oldVelocity[a] - u) + force * bodyForce -
-                                     stress * ga - (coupling * pressureSum) * ga;
-    // Continuity: f_p - K y = -(coupling div u + laplace ∇N_a·(∇p - rho b) + inertia ∇N_a·(Σu - Σu^n)).
+    r.segment<dim>(localDof(a, 0)) = mass * (oldVelocity[a] - u) + force * bodyForce - stress * ga -
+                                     (coupling * pressureSum) * ga;
+    // Continuity: f_p - K y = -(coupling div u + laplace ∇N_a·(∇p - rho b) + inertia ∇N_a·(Σu -
+    // Σu^n)).
     r(localDof(a, pressureComponent)) =
         -(divergenceRow + ga.dot(stabilization) + inertia * ga.dot(sum - oldSum));
   }
@@ -182,8 +182,6 @@ Tensor strainRate(const ElementGeometry& g, const ElementVelocities& velocity) {
   return 0.5 * (gradient + gradient.transpose());
 }
 
-double shearRate(const Tensor& strainRate) {
-  return std::sqrt(2.0 * strainRate.squaredNorm());
-}
+double shearRate(const Tensor& strainRate) { return std::sqrt(2.0 * strainRate.squaredNorm()); }
 
 }  // namespace pfem::fem

@@ -13,9 +13,8 @@
 // (includeInertia no); the matrix is then symmetric.
 //
 // Everything but the geometry is written for any `dim`; computeGeometry is the 2D part.
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "core/Vector.hpp"
 
@@ -34,7 +33,7 @@ using ElementVelocities = std::array<Vector, nodesPerElement>;
 constexpr int localDof(int node, int component) { return node * dofsPerNode + component; }
 
 struct ElementGeometry {
-  double measure = 0.0;                            // area in 2D (signed before the check)
+  double measure = 0.0;                           // area in 2D (signed before the check)
   std::array<Vector, nodesPerElement> gradients;  // ∇N_a, constant on the element
 };
 
@@ -53,8 +52,7 @@ double elementSize(const ElementGeometry& geometry);
 // (dt/(2 rho)) and viscous (h^2/(8 eta)) limits. With the inertia term in the PSPG residual,
 // tau rho/dt <= tauFactor/2 must stay below 1, or the term -tau rho/dt ∫∇q·u cancels the
 // divergence constraint -∫ q div u (by parts): StepSettings keeps tauFactor < 2.
-double stabilizationTau(double tauFactor, double density, double viscosity, double dt,
-                        double size);
+double stabilizationTau(double tauFactor, double density, double viscosity, double dt, double size);
 
 struct ElementCoefficients {
   double density = 0.0;    // rho_e
@@ -80,8 +78,8 @@ void addPressureStabilization(const ElementGeometry& g, const ElementCoefficient
                               const Vector& bodyForce, const ElementVelocities& oldVelocity,
                               ElementMatrix& K, ElementVector& f);
 // Body force: f(ai) += rho A/(dim+1) b_i.
-void addBodyForce(const ElementGeometry& g, const ElementCoefficients& c,
-                  const Vector& bodyForce, ElementVector& f);
+void addBodyForce(const ElementGeometry& g, const ElementCoefficients& c, const Vector& bodyForce,
+                  ElementVector& f);
 
 // The whole element system (K and f overwritten): the sum of the five parts above,
 // computed in one pass.

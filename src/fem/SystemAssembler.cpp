@@ -137,9 +137,9 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
     if (!computeGeometry(x, geometry)) return static_cast<long>(e);
     coefficients.density = elementDensity[e];
     coefficients.viscosity = elementViscosity[e];
-    coefficients.tau = stabilizationTau(parameters.tauFactor, coefficients.density,
-                                        coefficients.viscosity, parameters.dt,
-                                        elementSize(geometry));
+    coefficients.tau =
+        stabilizationTau(parameters.tauFactor, coefficients.density, coefficients.viscosity,
+                         parameters.dt, elementSize(geometry));
     computeElementSystem(geometry, coefficients, parameters.bodyForce, uOld, K, f);
 
     const int* slot = slots_[e].data();
@@ -185,9 +185,9 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
     if (!computeGeometry(x, geometry)) return static_cast<long>(e);
     coefficients.density = elementDensity[e];
     coefficients.viscosity = elementViscosity[e];
-    coefficients.tau = stabilizationTau(parameters.tauFactor, coefficients.density,
-                                        coefficients.viscosity, parameters.dt,
-                                        elementSize(geometry));
+    coefficients.tau =
+        stabilizationTau(parameters.tauFactor, coefficients.density, coefficients.viscosity,
+                         parameters.dt, elementSize(geometry));
     const int* row = rows_[e].data();
     for (int k = 0; k < dofsPerElement; ++k) local[k] = values_[row[k]];
     computeElementResidual(geometry, coefficients, parameters.bodyForce, uOld, local,

@@ -6,10 +6,9 @@
 // direct solvers expect) and records, for every element, the position in the value array
 // of each of its dofsPerElement^2 local entries. assemble() then only zeroes the values and
 // adds each element matrix through those positions: no triplets, no search, no allocation.
+#include <Eigen/SparseCore>
 #include <span>
 #include <vector>
-
-#include <Eigen/SparseCore>
 
 #include "fem/DofNumbering.hpp"
 
@@ -42,8 +41,7 @@ class SystemAssembler {
   // (the same arguments as assemble()). Returns like assemble().
   long residual(const std::vector<Vector>& positions, const std::vector<Vector>& oldVelocity,
                 std::span<const double> elementDensity, std::span<const double> elementViscosity,
-                const AssemblyParameters& parameters, const Eigen::VectorXd& y,
-                Eigen::VectorXd& r);
+                const AssemblyParameters& parameters, const Eigen::VectorXd& y, Eigen::VectorXd& r);
 
   const SparseMatrix& matrix() const { return matrix_; }
   Eigen::Map<const Eigen::VectorXd> rhs() const { return {rhs_.data(), rhs_.size() - 1}; }

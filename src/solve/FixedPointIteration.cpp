@@ -1,12 +1,13 @@
 #include "solve/FixedPointIteration.hpp"
 
-#include <exception>
-#include <stdexcept>
-#include <type_traits>
-
 #include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+
+#include <algorithm>
+#include <exception>
+#include <stdexcept>
+#include <type_traits>
 
 namespace pfem {
 
@@ -98,9 +99,9 @@ FixedPointIteration::FixedPointIteration() : kinsol_(std::make_unique<Kinsol>())
 FixedPointIteration::~FixedPointIteration() = default;
 
 FixedPointIteration::Result FixedPointIteration::solve(Eigen::VectorXd& y,
-                                                       const Eigen::VectorXd& scale,
-                                                       const Map& map, int andersonDepth,
-                                                       double tolerance, int maxIterations,
+                                                       const Eigen::VectorXd& scale, const Map& map,
+                                                       int andersonDepth, double tolerance,
+                                                       int maxIterations,
                                                        const std::string* mapFailure) {
   if (scale.size() != y.size()) throw std::logic_error("FixedPointIteration: scale size");
   Result result;
@@ -110,6 +111,8 @@ FixedPointIteration::Result FixedPointIteration::solve(Eigen::VectorXd& y,
   }
   if (!(scale.array() > 0).all()) throw std::logic_error("FixedPointIteration: scale <= 0");
   Kinsol& k = *kinsol_;
+  // More history than unknowns makes the Anderson least-squares problem rank-deficient.
+  andersonDepth = std::min<long>(andersonDepth, y.size() - 1);
   k.prepare(static_cast<long>(y.size()), andersonDepth);
   k.z = y.cwiseProduct(scale);
   k.scale = &scale;

@@ -3,11 +3,10 @@
 // acceleration. The only KINSOL user (DESIGN.md section 8); no SUNDIALS type appears here.
 // KINSOL's memory is made once and kept while the size and depth stay the same (between
 // remeshes), so a step allocates nothing.
+#include <Eigen/Core>
 #include <functional>
 #include <memory>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace pfem {
 
@@ -32,11 +31,11 @@ class FixedPointIteration {
   // Iterates from the initial guess in `y` and leaves the newest iterate there. Converged
   // when the scaled update max_k |scale_k (y_{m+1} - y_m)_k| <= tolerance; scale > 0 is the
   // reciprocal of each unknown's reference magnitude. andersonDepth 0
-  // is the plain fixed-point iteration y_{m+1} = G(y_m). `failure` is what the map reported
+  // is the plain fixed-point iteration y_{m+1} = G(y_m); the depth is capped at size - 1.
+  // `failure` is what the map reported
   // when it returned false. Exceptions thrown by the map propagate (after KINSOL is left).
-  Result solve(Eigen::VectorXd& y, const Eigen::VectorXd& scale, const Map& map,
-               int andersonDepth, double tolerance, int maxIterations,
-               const std::string* mapFailure = nullptr);
+  Result solve(Eigen::VectorXd& y, const Eigen::VectorXd& scale, const Map& map, int andersonDepth,
+               double tolerance, int maxIterations, const std::string* mapFailure = nullptr);
 
  private:
   struct Kinsol;

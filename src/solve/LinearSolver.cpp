@@ -1,14 +1,15 @@
 #include "solve/LinearSolver.hpp"
 
+#include <klu.h>
+#include <umfpack.h>
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseLU>
 #include <array>
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/OrderingMethods>
-#include <Eigen/SparseLU>
-
-#include <klu.h>
-#include <umfpack.h>
+#include "solve/StaticPivotLU.hpp"
 
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -18,10 +19,11 @@ namespace pfem {
 
 namespace {
 
-constexpr std::array<std::pair<LinearSolverType, std::string_view>, 3> solverNames{{
+constexpr std::array<std::pair<LinearSolverType, std::string_view>, 4> solverNames{{
     {LinearSolverType::sparseLU, "sparseLU"},
     {LinearSolverType::umfpack, "umfpack"},
     {LinearSolverType::klu, "klu"},
+    {LinearSolverType::staticPivotLU, "staticPivotLU"},
 }};
 
 using SparseMatrix = LinearSolver::SparseMatrix;
@@ -29,7 +31,8 @@ using SparseMatrix = LinearSolver::SparseMatrix;
 // Each remesh frees the factors of the old pattern and allocates those of the new one (MBs
 // at damBreak sizes). glibc would return such blocks to the system and fault the pages back
 // in at once, which made KLU's first factorization after a remesh 2-2.4x slower (measured,
-// benchmarks/linearSolvers/README.md). Keep freed memory in the process for reuse instead.
+// benchmarks/linearSolvers/README.md; the mesher's allocations gain as much). Keep freed
+// memory in the process for reuse instead. Process-wide, set once, whatever the solver.
 void keepFreedMemoryForReuse() {
 #ifdef __GLIBC__
   static const bool done = [] {
@@ -60,9 +63,7 @@ class SparseLUSolver final : public LinearSolver {
     }
     return true;
   }
-  void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
-    x = lu_.solve(b);
-  }
+  void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override { x = lu_.solve(b); }
   LinearSolverType type() const override { return LinearSolverType::sparseLU; }
 
  private:
@@ -72,7 +73,6 @@ class SparseLUSolver final : public LinearSolver {
 class UmfpackSolver final : public LinearSolver {
  public:
   UmfpackSolver() {
-    keepFreedMemoryForReuse();
     umfpack_di_defaults(control_.data());
     // Iterative refinement costs one residual and one extra solve per step; the
     // factorization of these systems is accurate to ~1e-13 without it (test_LinearSolver).
@@ -141,10 +141,7 @@ class UmfpackSolver final : public LinearSolver {
 
 class KluSolver final : public LinearSolver {
  public:
-  KluSolver() {
-    keepFreedMemoryForReuse();
-    klu_defaults(&common_);
-  }
+  KluSolver() { klu_defaults(&common_); }
   ~KluSolver() override { release(); }
 
   void analyzePattern(const SparseMatrix& matrix) override {
@@ -200,6 +197,47 @@ class KluSolver final : public LinearSolver {
   int n_ = 0;
 };
 
+class StaticPivotLUSolver final : public LinearSolver {
+ public:
+  void analyzePattern(const SparseMatrix& matrix) override {
+    requireCompressedSquare(matrix);
+    lu_.analyze(static_cast<int>(matrix.rows()), matrix.outerIndexPtr(), matrix.innerIndexPtr());
+    fallbackAnalysed_ = false;
+  }
+  bool factorize(const SparseMatrix& matrix) override {
+    if (lu_.factorize(matrix.valuePtr())) {
+      usingFallback_ = false;
+      return true;
+    }
+    // A pivot too small for a factorization without pivoting: pivot this matrix.
+    if (!fallback_) fallback_ = std::make_unique<KluSolver>();
+    if (!fallbackAnalysed_) {
+      fallback_->analyzePattern(matrix);
+      fallbackAnalysed_ = true;
+    }
+    ++fallbacks_;
+    usingFallback_ = fallback_->factorize(matrix);
+    if (!usingFallback_) failure_ = fallback_->failure();
+    return usingFallback_;
+  }
+  void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
+    if (usingFallback_) {
+      fallback_->solve(b, x);
+      return;
+    }
+    if (x.data() != b.data()) x = b;
+    lu_.solve(x.data());
+  }
+  LinearSolverType type() const override { return LinearSolverType::staticPivotLU; }
+  long fallbacks() const override { return fallbacks_; }
+
+ private:
+  StaticPivotLU lu_;
+  std::unique_ptr<KluSolver> fallback_;
+  bool fallbackAnalysed_ = false, usingFallback_ = false;
+  long fallbacks_ = 0;
+};
+
 }  // namespace
 
 std::string_view linearSolverName(LinearSolverType type) {
@@ -221,6 +259,7 @@ std::vector<std::string> linearSolverNames() {
 }
 
 std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type) {
+  keepFreedMemoryForReuse();
   switch (type) {
     case LinearSolverType::sparseLU:
       return std::make_unique<SparseLUSolver>();
@@ -228,6 +267,8 @@ std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type) {
       return std::make_unique<UmfpackSolver>();
     case LinearSolverType::klu:
       return std::make_unique<KluSolver>();
+    case LinearSolverType::staticPivotLU:
+      return std::make_unique<StaticPivotLUSolver>();
   }
   throw std::logic_error("makeLinearSolver: unknown type");
 }

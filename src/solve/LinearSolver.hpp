@@ -3,22 +3,23 @@
 // The pattern is fixed between remeshes: analyzePattern() (ordering, symbolic analysis) runs
 // once per mesh and factorize() (numeric only) once per nonlinear iteration. SuiteSparse
 // stays inside LinearSolver.cpp; measurements in benchmarks/linearSolvers/README.md.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/SparseCore>
-
 namespace pfem {
 
 enum class LinearSolverType {
-  sparseLU,  // Eigen SparseLU, COLAMD ordering (no external library)
-  umfpack,   // SuiteSparse UMFPACK (multifrontal LU), symbolic analysis kept
-  klu,       // SuiteSparse KLU: full pivoting factorization after each analysis, then
-             // klu_refactor (same pivots) while the pivots stay good
+  sparseLU,       // Eigen SparseLU, COLAMD ordering (no external library)
+  umfpack,        // SuiteSparse UMFPACK (multifrontal LU), symbolic analysis kept
+  klu,            // SuiteSparse KLU: full pivoting factorization after each analysis, then
+                  // klu_refactor (same pivots) while the pivots stay good
+  staticPivotLU,  // LU with diagonal pivots on the AMD-ordered symmetric pattern
+                  // (StaticPivotLU.hpp); KLU for a matrix that needs pivoting
 };
 
 std::string_view linearSolverName(LinearSolverType type);
@@ -40,6 +41,8 @@ class LinearSolver {
 
   virtual LinearSolverType type() const = 0;
   const std::string& failure() const { return failure_; }
+  // Factorizations that a solver without pivoting handed to a pivoting one.
+  virtual long fallbacks() const { return 0; }
 
  protected:
   std::string failure_;

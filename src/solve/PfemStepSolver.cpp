@@ -5,9 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
-#include <cstdio>
-#include <cstdlib>
-#include <unordered_map>
 
 #include "core/InputError.hpp"
 #include "fem/DofNumbering.hpp"
@@ -56,9 +53,10 @@ struct PfemStepSolver::Impl {
   std::vector<double> elementDensity, elementViscosity;
   std::vector<int> lawOfMaterial;  // Nodes::material index -> law index
 
-  // The last converged step, per node, for extrapolating the initial guess: the node's id,
-  // what this solver wrote (u^n, p^n) and its change over that step, and the step's dt
-  // (0: none). Keyed by Nodes::id, so it survives remeshing and renumbering.
+  // The last converged step on this connectivity, per node, for extrapolating the initial
+  // guess: what this solver wrote (u^n, p^n), its change over that step, and the step's dt
+  // (0: none). Dropped at every connectivity change, so that a run restarted from a time
+  // folder (where the time loop always remeshes) repeats a straight run exactly.
   struct NodeHistory {
     std::vector<std::int64_t> id;
     std::vector<Vector> velocity, velocityChange;
@@ -66,7 +64,6 @@ struct PfemStepSolver::Impl {
   } history;
   std::vector<Vector> startVelocity;  // the nodes' u^n and p^n at the start of this step
   std::vector<double> startPressure;
-  std::unordered_map<std::int64_t, int> historyIndex;
   double lastDt = 0.0;
 
   // Per step (kept to avoid allocation).
@@ -136,6 +133,7 @@ struct PfemStepSolver::Impl {
     needsAnalysis = true;
     haveFactorization = false;
     haveConnectivity = true;
+    lastDt = 0.0;
   }
 
   // Velocity and pressure references of the convergence test (the update is measured as
@@ -185,31 +183,27 @@ struct PfemStepSolver::Impl {
   // y0 = y^n + (dt/dt_n)(y^n - y^{n-1}) for the values that the caller left as this solver
   // wrote them (particle motion may stop a particle at a wall): it starts the iteration a
   // step's change in acceleration from the solution instead of a whole step's acceleration.
-  void extrapolate(const Nodes& nodes, double dt) {
-    if (getenv("PFEM_DBG")) fprintf(stderr, "extrap lastDt %g ids %zu/%zu same %d\n", lastDt, history.id.size(), nodes.id.size(), int(history.id == nodes.id));
-    if (!(lastDt > 0)) return;
+  // Returns whether any value was extrapolated.
+  bool extrapolate(const Nodes& nodes, double dt) {
+    if (!(lastDt > 0) || history.id != nodes.id) return false;
+    bool changed = false;
     const double ratio = dt / lastDt;
-    const bool sameOrder = history.id == nodes.id;
-    if (!sameOrder) {
-      historyIndex.clear();
-      for (std::size_t k = 0; k < history.id.size(); ++k)
-        historyIndex.emplace(history.id[k], static_cast<int>(k));
-    }
     for (std::size_t n = 0; n < nodes.size(); ++n) {
-      int k = static_cast<int>(n);
-      if (!sameOrder) {
-        const auto found = historyIndex.find(nodes.id[n]);
-        if (found == historyIndex.end()) continue;
-        k = found->second;
-      }
+      const std::size_t k = n;
       const auto& d = dofs.dofs(n);
       if (nodes.u[n] == history.velocity[k])
         for (int i = 0; i < dim; ++i)
-          if (d[i] >= 0) iterate[d[i]] += ratio * history.velocityChange[k][i];
+          if (d[i] >= 0) {
+            iterate[d[i]] += ratio * history.velocityChange[k][i];
+            changed = true;
+          }
       const int dp = d[fem::pressureComponent];
-      if (dp >= 0 && nodes.p[n] == history.pressure[k])
+      if (dp >= 0 && nodes.p[n] == history.pressure[k]) {
         iterate[dp] += ratio * history.pressureChange[k];
+        changed = true;
+      }
     }
+    return changed;
   }
 
   void recordHistory(const Nodes& nodes, double dt) {
@@ -237,11 +231,10 @@ struct PfemStepSolver::Impl {
     const bool factorize = factorizeNext || !haveFactorization ||
                            settings.refactorize == Refactorization::everyIteration;
     // A fresh factorization needs the matrix; the chord iterations only the residual.
-    const long inverted =
-        factorize
-            ? assembler.assemble(positions, nodes.u, elementDensity, elementViscosity, parameters)
-            : assembler.residual(positions, nodes.u, elementDensity, elementViscosity, parameters,
-                                 y, residual);
+    const long inverted = factorize ? assembler.assemble(positions, nodes.u, elementDensity,
+                                                         elementViscosity, parameters)
+                                    : assembler.residual(positions, nodes.u, elementDensity,
+                                                         elementViscosity, parameters, y, residual);
     const Clock::time_point assembled = Clock::now();
     assemblySeconds += std::chrono::duration<double>(assembled - start).count();
     if (inverted >= 0) {
@@ -329,7 +322,8 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
   }
   m.startVelocity = nodes.u;
   m.startPressure = nodes.p;
-  if (!getenv("PFEM_NOEXTRAP")) m.extrapolate(nodes, dt);
+  const Eigen::VectorXd plainGuess = m.iterate;
+  const bool extrapolated = m.extrapolate(nodes, dt);
   m.computeScale(nodes, dt, bodyForce);
 
   const fem::AssemblyParameters parameters{dt, bodyForce, m.settings.tauFactor,
@@ -341,12 +335,10 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
       m.settings.nonlinearSolver == NonlinearSolverType::anderson ? m.settings.andersonDepth : 0;
   m.tolerance = m.settings.tolerance;
   m.factorizations = 0;
-  const Eigen::VectorXd initialGuess = m.iterate;
   FixedPointIteration::Result result;
   int iterations = 0;
   for (int attempt = 0; attempt < 2; ++attempt) {
-    const bool dtMoved =
-        std::abs(dt / m.factorizedDt - 1.0) > Impl::dtChangeForRefactorization;
+    const bool dtMoved = std::abs(dt / m.factorizedDt - 1.0) > Impl::dtChangeForRefactorization;
     m.factorizeNext = m.settings.refactorize != Refactorization::whenSlow ||
                       m.refactorizeNextStep || dtMoved || attempt > 0;
     m.refactorizeNextStep = false;
@@ -354,13 +346,14 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
     m.evaluations = 0;
     m.previousUpdate = 0.0;
     m.mapFailure.clear();
-    if (attempt > 0) m.iterate = initialGuess;
+    if (attempt > 0) m.iterate = plainGuess;
     result = m.fixedPoint.solve(m.iterate, m.scale, map, depth, m.settings.tolerance,
                                 m.settings.maxIterations, &m.mapFailure);
     iterations += result.iterations;
-    // A failure with a matrix factorized at an earlier step may be the old matrix's fault:
-    // try once more with a fresh one.
-    if (result.converged || m.freshThisStep) break;
+    // A failure may be the fault of the extrapolated guess (it can invert a sliver at the
+    // free surface before the iteration starts) or of a matrix factorized at an earlier
+    // step: try once more from (u^n, p^n) with a fresh factorization.
+    if (result.converged || (attempt == 0 && !extrapolated && m.freshThisStep)) break;
   }
   result.iterations = iterations;
   report.factorizations = m.factorizations;

@@ -22,9 +22,9 @@ namespace pfem {
 
 struct StepReport {
   bool converged = false;
-  int iterations = 0;      // evaluations of G = assemblies
+  int iterations = 0;      // evaluations of G (an assembly or a residual each)
   int factorizations = 0;  // numeric factorizations (see StepSettings::refactorize)
-  double residual = 0.0;  // last scaled update max(|du|/Uref, |dp|/pref)
+  double residual = 0.0;   // last scaled update max(|du|/Uref, |dp|/pref)
   double assemblySeconds = 0.0;
   double linearSolveSeconds = 0.0;  // symbolic analysis (after a remesh), factorizations, solves
   double otherSeconds = 0.0;        // the rest of solve(): numbering, pattern, KINSOL, copies
@@ -50,6 +50,9 @@ class PfemStepSolver {
   // connectivityChanged: true after a remesh (or any change of triangles, node count or
   // wall/free-surface flags): new numbering, sparse pattern and symbolic analysis. False
   // reuses them and only refactorizes; passing false after such a change is a logic_error.
+  // A failed call leaves the solver consistent: a retry with a shorter dt may pass false.
+  // Nothing but the mesh data outlives a change of connectivity, so a run restarted from a
+  // time folder (the time loop remeshes there) repeats a straight run exactly.
   // bodyForce: b = g - a_ground(t), the same everywhere.
   StepReport solve(Nodes& nodes, const std::vector<Triangle>& triangles, double dt,
                    const Vector& bodyForce, bool connectivityChanged);

@@ -32,8 +32,7 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
   StepSettings s;
   if (const Dictionary* d = pfemSolution.findDict("nonlinear")) {
     d->checkKeys({"solver", "tolerance", "maxIterations", "andersonDepth", "refactorize"});
-    s.nonlinearSolver = choice(*d, "solver", "anderson", {"fixedPoint", "anderson"}) ==
-                                "fixedPoint"
+    s.nonlinearSolver = choice(*d, "solver", "anderson", {"fixedPoint", "anderson"}) == "fixedPoint"
                             ? NonlinearSolverType::fixedPoint
                             : NonlinearSolverType::anderson;
     s.tolerance = d->getOrDefault<double>("tolerance", s.tolerance);

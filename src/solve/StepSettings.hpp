@@ -10,7 +10,7 @@
 //       andersonDepth  3;
 //       refactorize    whenSlow;  // everyIteration | everyStep | whenSlow (see below)
 //   }
-//   linear        { solver klu; }               // sparseLU | umfpack | klu
+//   linear        { solver staticPivotLU; }  // staticPivotLU | klu | umfpack | sparseLU
 //   stabilization { tauFactor 1; includeInertia yes; }
 //
 // Every sub-dictionary and key is optional; the defaults are the values above.
@@ -37,9 +37,9 @@ struct StepSettings {
   int maxIterations = 20;
   int andersonDepth = 3;
   Refactorization refactorize = Refactorization::whenSlow;
-  // KLU with pivot reuse is the fastest on damBreak-sized systems and as accurate as the
-  // others (benchmarks/linearSolvers/README.md).
-  LinearSolverType linearSolver = LinearSolverType::klu;
+  // The fastest on damBreak-sized systems, as accurate as the others, and KLU where a
+  // matrix would need pivoting (benchmarks/linearSolvers/README.md).
+  LinearSolverType linearSolver = LinearSolverType::staticPivotLU;
   double tauFactor = 1.0;
   bool includeInertia = true;
 

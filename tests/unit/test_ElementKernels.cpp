@@ -30,7 +30,9 @@ ElementCoefficients coefficients(bool inertia = true) {
 const ElementVelocities oldVelocity{Vector(1, 2), Vector(3, 4), Vector(5, 6)};
 const Vector bodyForce(0.5, -4.0);
 
-double& at(ElementMatrix& K, int a, int i, int b, int j) { return K(localDof(a, i), localDof(b, j)); }
+double& at(ElementMatrix& K, int a, int i, int b, int j) {
+  return K(localDof(a, i), localDof(b, j));
+}
 
 TEST(ElementGeometry, ReferenceTriangle) {
   ElementGeometry g;
@@ -97,8 +99,8 @@ TEST(ElementKernels, ViscousStiffnessHandValues) {
   EXPECT_NEAR(at(K, 0, X, 1, X), 1.5 * (-1 - 1), tol);
   EXPECT_NEAR(at(K, 0, X, 1, Y), 1.5 * (1 * -1), tol);  // ∂_x N1 ∂_y N0
   EXPECT_NEAR(at(K, 0, Y, 1, X), 1.5 * (0 * -1), tol);  // ∂_y N1 ∂_x N0
-  EXPECT_NEAR(at(K, 1, X, 2, Y), 1.5 * (0 * 0), tol);  // ∂_x N2 ∂_y N1
-  EXPECT_NEAR(at(K, 2, X, 1, Y), 1.5 * (1 * 1), tol);  // ∂_x N1 ∂_y N2
+  EXPECT_NEAR(at(K, 1, X, 2, Y), 1.5 * (0 * 0), tol);   // ∂_x N2 ∂_y N1
+  EXPECT_NEAR(at(K, 2, X, 1, Y), 1.5 * (1 * 1), tol);   // ∂_x N1 ∂_y N2
   // No pressure entries.
   for (int a = 0; a < 3; ++a)
     for (int r = 0; r < dofsPerElement; ++r) {

@@ -12,11 +12,10 @@
 //     the PSPG residual ∇p - rho b + rho (u - u^n)/dt vanishes element by element.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <random>
-
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
+#include <cmath>
+#include <random>
 
 #include "fem/LatticeTank.hpp"
 #include "fem/SystemAssembler.hpp"
@@ -107,8 +106,7 @@ INSTANTIATE_TEST_SUITE_P(
         HydrostaticCase{LinearSolverType::sparseLU, NonlinearSolverType::anderson, true, 0.0},
         HydrostaticCase{LinearSolverType::klu, NonlinearSolverType::fixedPoint, true, 0.2},
         HydrostaticCase{LinearSolverType::umfpack, NonlinearSolverType::anderson, false, 0.2},
-        HydrostaticCase{LinearSolverType::sparseLU, NonlinearSolverType::fixedPoint, true,
-                        0.2}));
+        HydrostaticCase{LinearSolverType::sparseLU, NonlinearSolverType::fixedPoint, true, 0.2}));
 
 // An irregular patch of particles, every value free (no flags), for operator tests.
 struct Patch {
@@ -148,9 +146,8 @@ Patch irregularPatch() {
 
 // Residual A y - f of the assembled system for linear fields u = L x + u0, p = G·x + p0,
 // with u^n = u (no acceleration).
-Eigen::VectorXd patchResidual(const Patch& patch, const Tensor& L, const Vector& G,
-                              const Vector& b, const fem::DofNumbering& dofs,
-                              std::vector<double>& lumpedArea) {
+Eigen::VectorXd patchResidual(const Patch& patch, const Tensor& L, const Vector& G, const Vector& b,
+                              const fem::DofNumbering& dofs, std::vector<double>& lumpedArea) {
   fem::SystemAssembler assembler;
   assembler.buildPattern(dofs, patch.triangles);
   std::vector<Vector> velocity(patch.nodes.size());
@@ -168,8 +165,7 @@ Eigen::VectorXd patchResidual(const Patch& patch, const Tensor& L, const Vector&
   lumpedArea.assign(patch.nodes.size(), 0.0);
   fem::ElementGeometry geometry;
   for (const Triangle& t : patch.triangles) {
-    fem::computeGeometry({patch.nodes.x[t[0]], patch.nodes.x[t[1]], patch.nodes.x[t[2]]},
-                         geometry);
+    fem::computeGeometry({patch.nodes.x[t[0]], patch.nodes.x[t[1]], patch.nodes.x[t[2]]}, geometry);
     for (int a : t) lumpedArea[a] += geometry.measure / 3;
   }
   return assembler.matrix() * y - assembler.rhs();
@@ -247,10 +243,8 @@ TEST(SystemMatrix, SymmetricQuasiDefiniteWithoutInertiaTerm) {
         for (int c = 0; c < fem::dofsPerNode; ++c)
           if (const int d = dofs.dof(n, c); d >= 0)
             (c == fem::pressureComponent ? pressureDofs : velocityDofs).push_back(d);
-      EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(A(velocityDofs, velocityDofs)).info(),
-                Eigen::Success);
-      EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(-A(pressureDofs, pressureDofs)).info(),
-                Eigen::Success);
+      EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(A(velocityDofs, velocityDofs)).info(), Eigen::Success);
+      EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(-A(pressureDofs, pressureDofs)).info(), Eigen::Success);
     } else {
       EXPECT_GT(asymmetry, 1e-6);  // the -tau rho/dt ∫ ∇q·u coupling
     }
@@ -276,10 +270,9 @@ TEST(SystemMatrix, MatrixFreeResidualEqualsAssembledOne) {
     ASSERT_EQ(assembler.assemble(state.nodes.x, velocity, density, viscosity, parameters), -1);
     const Eigen::VectorXd expected = assembler.rhs() - assembler.matrix() * y;
     Eigen::VectorXd r;
-    ASSERT_EQ(
-        assembler.residual(state.nodes.x, velocity, density, viscosity, parameters, y, r), -1);
-    EXPECT_LT((r - expected).lpNorm<Eigen::Infinity>(),
-              1e-12 * expected.lpNorm<Eigen::Infinity>());
+    ASSERT_EQ(assembler.residual(state.nodes.x, velocity, density, viscosity, parameters, y, r),
+              -1);
+    EXPECT_LT((r - expected).lpNorm<Eigen::Infinity>(), 1e-12 * expected.lpNorm<Eigen::Infinity>());
   }
 }
 

@@ -1,0 +1,193 @@
+// The sparse direct solvers on the PFEM saddle-point system of a jittered water column
+// (fem/LatticeTank.hpp): they agree with each other and with a manufactured solution,
+// stay accurate when the values change on a kept pattern (refactorization), report
+// singular matrices, and the pivot-free LU hands matrices that need pivoting to KLU.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "fem/LatticeTank.hpp"
+#include "fem/SystemAssembler.hpp"
+#include "solve/LinearSolver.hpp"
+#include "solve/StaticPivotLU.hpp"
+
+namespace pfem {
+namespace {
+
+using SparseMatrix = LinearSolver::SparseMatrix;
+
+const std::vector<LinearSolverType> allTypes{LinearSolverType::sparseLU, LinearSolverType::umfpack,
+                                             LinearSolverType::klu,
+                                             LinearSolverType::staticPivotLU};
+
+struct SaddleSystem {
+  CaseState state;
+  fem::DofNumbering dofs;
+  fem::SystemAssembler assembler;
+  std::vector<bool> isPressure;  // per unknown
+
+  explicit SaddleSystem(double jitter) {
+    fem::LatticeTankOptions o;
+    o.columns = 10;
+    o.rows = 14;
+    o.spacing = 0.01;
+    o.tankColumns = 20;  // a dam-break column: free surface on top and on the right
+    o.wallRows = 16;
+    o.jitter = jitter;
+    state = fem::makeLatticeTank(o);
+    dofs = fem::DofNumbering(state.nodes, state.triangles);
+    assembler.buildPattern(dofs, state.triangles);
+    isPressure.assign(dofs.size(), false);
+    for (std::size_t n = 0; n < state.nodes.size(); ++n)
+      if (const int d = dofs.dof(n, fem::pressureComponent); d >= 0) isPressure[d] = true;
+  }
+  // Assembles with particles moved by dt u (a moving configuration) for a given dt.
+  void assemble(double dt, bool inertia) {
+    std::vector<Vector> x = state.nodes.x, u(state.nodes.size(), Vector::Zero());
+    for (std::size_t n = 0; n < x.size(); ++n)
+      if (!state.nodes.isWall(n)) {
+        u[n] = Vector(0.3 * x[n].y(), -0.2 * x[n].x());
+        x[n] += dt * u[n];
+      }
+    const std::vector<double> density(state.triangles.size(), 1000.0);
+    const std::vector<double> viscosity(state.triangles.size(), 1e-3);
+    ASSERT_EQ(assembler.assemble(x, u, density, viscosity, {dt, Vector(0, -9.81), 1.0, inertia}),
+              -1);
+  }
+  // max |a - b| / max |b| over the velocities and over the pressures (they differ by ~1e5).
+  double blockError(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    double error[2] = {0, 0}, scale[2] = {0, 0};
+    for (Eigen::Index k = 0; k < a.size(); ++k) {
+      const int block = isPressure[k];
+      error[block] = std::max(error[block], std::abs(a[k] - b[k]));
+      scale[block] = std::max(scale[block], std::abs(b[k]));
+    }
+    return std::max(error[0] / scale[0], error[1] / scale[1]);
+  }
+};
+
+Eigen::VectorXd manufactured(const SaddleSystem& s) {
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  Eigen::VectorXd x(s.dofs.size());
+  for (Eigen::Index k = 0; k < x.size(); ++k)  // velocities ~0.1 m/s, pressures ~1e3 Pa
+    x[k] = s.isPressure[k] ? 1e3 * (1.5 + value(random)) : 0.1 * value(random);
+  return x;
+}
+
+TEST(LinearSolver, AllSolversAgreeOnTheSaddleSystem) {
+  for (bool inertia : {true, false}) {
+    SCOPED_TRACE(inertia ? "unsymmetric (PSPG inertia)" : "symmetric");
+    SaddleSystem s(0.2);
+    s.assemble(1e-3, inertia);
+    const SparseMatrix& A = s.assembler.matrix();
+    const Eigen::VectorXd exact = manufactured(s);
+    const Eigen::VectorXd b = A * exact;
+    std::vector<Eigen::VectorXd> solutions;
+    for (LinearSolverType type : allTypes) {
+      SCOPED_TRACE(std::string(linearSolverName(type)));
+      auto solver = makeLinearSolver(type);
+      EXPECT_EQ(solver->type(), type);
+      solver->analyzePattern(A);
+      ASSERT_TRUE(solver->factorize(A)) << solver->failure();
+      Eigen::VectorXd x;
+      solver->solve(b, x);
+      // Errors seen: ~1e-15 (KLU, UMFPACK, pivot-free LU) to ~1e-12 (Eigen SparseLU);
+      // 1e-10 leaves room for other meshes without hiding a wrong factorization (~1).
+      EXPECT_LT(s.blockError(x, exact), 1e-10);
+      solutions.push_back(x);
+    }
+    for (std::size_t k = 1; k < solutions.size(); ++k)
+      EXPECT_LT(s.blockError(solutions[k], solutions[0]), 1e-10);
+  }
+}
+
+TEST(LinearSolver, RefactorizationOnTheSamePatternStaysAccurate) {
+  SaddleSystem s(0.15);
+  for (LinearSolverType type : allTypes) {
+    SCOPED_TRACE(std::string(linearSolverName(type)));
+    auto solver = makeLinearSolver(type);
+    bool analysed = false;
+    // Values change by a factor 3 in dt (mass and tau) and by the motion: the pivots kept by
+    // KLU's refactorization must still be good, the others refactorize from scratch.
+    for (double dt : {1e-3, 1.5e-3, 3e-3, 1e-3}) {
+      s.assemble(dt, true);
+      const SparseMatrix& A = s.assembler.matrix();
+      if (!analysed) solver->analyzePattern(A);
+      analysed = true;
+      ASSERT_TRUE(solver->factorize(A)) << solver->failure();
+      const Eigen::VectorXd exact = manufactured(s);
+      Eigen::VectorXd x = A * exact;
+      solver->solve(x, x);  // in place
+      EXPECT_LT(s.blockError(x, exact), 1e-10) << "dt " << dt;
+    }
+  }
+}
+
+SparseMatrix fromDense(const Eigen::MatrixXd& dense) {
+  // Keeps explicit zeros on the diagonal and where the transpose is non-zero, so that the
+  // pattern is symmetric and the same for matrices that differ only in values.
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int j = 0; j < dense.cols(); ++j)
+    for (int i = 0; i < dense.rows(); ++i)
+      if (i == j || dense(i, j) != 0.0 || dense(j, i) != 0.0)
+        entries.emplace_back(i, j, dense(i, j));
+  SparseMatrix A(dense.rows(), dense.cols());
+  A.setFromTriplets(entries.begin(), entries.end());
+  A.makeCompressed();
+  return A;
+}
+
+TEST(LinearSolver, ReportsSingularMatrices) {
+  Eigen::MatrixXd dense(3, 3);
+  dense << 1, 1, 0, 1, 1, 0, 0, 0, 1;  // rank 2
+  const SparseMatrix A = fromDense(dense);
+  for (LinearSolverType type : allTypes) {
+    SCOPED_TRACE(std::string(linearSolverName(type)));
+    auto solver = makeLinearSolver(type);
+    solver->analyzePattern(A);
+    EXPECT_FALSE(solver->factorize(A));
+    EXPECT_FALSE(solver->failure().empty());
+  }
+}
+
+TEST(LinearSolver, StaticPivotLUHandsMatricesThatNeedPivotingToKLU) {
+  Eigen::MatrixXd dense(3, 3);
+  dense << 0, 2, 0, 1, 0, 3, 0, 1, 4;  // zero first pivot: impossible without pivoting
+  const SparseMatrix A = fromDense(dense);
+  auto solver = makeLinearSolver(LinearSolverType::staticPivotLU);
+  solver->analyzePattern(A);
+  ASSERT_TRUE(solver->factorize(A)) << solver->failure();
+  EXPECT_EQ(solver->fallbacks(), 1);
+  const Eigen::Vector3d exact(1.0, -2.0, 0.5);
+  Eigen::VectorXd x;
+  solver->solve(A * exact, x);
+  EXPECT_LT((x - exact).norm(), 1e-14);
+  // A matrix of the same pattern that needs no pivoting goes back to the pivot-free LU.
+  dense(0, 0) = 5.0;
+  dense(1, 1) = 6.0;
+  const SparseMatrix B = fromDense(dense);
+  ASSERT_TRUE(solver->factorize(B));
+  EXPECT_EQ(solver->fallbacks(), 1);
+  solver->solve(B * exact, x);
+  EXPECT_LT((x - exact).norm(), 1e-14);
+}
+
+TEST(StaticPivotLU, RefusesAnUnsymmetricPattern) {
+  Eigen::MatrixXd dense(2, 2);
+  dense << 1, 1, 0, 1;
+  SparseMatrix A = dense.sparseView();
+  A.makeCompressed();
+  StaticPivotLU lu;
+  EXPECT_THROW(lu.analyze(2, A.outerIndexPtr(), A.innerIndexPtr()), std::invalid_argument);
+}
+
+TEST(LinearSolver, NamesRoundTrip) {
+  for (LinearSolverType type : allTypes)
+    EXPECT_EQ(linearSolverFromName(linearSolverName(type)), type);
+  EXPECT_FALSE(linearSolverFromName("cholesky").has_value());
+  EXPECT_EQ(linearSolverNames().size(), allTypes.size());
+}
+
+}  // namespace
+}  // namespace pfem

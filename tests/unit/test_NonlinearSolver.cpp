@@ -1,0 +1,397 @@
+// The nonlinear loop: the KINSOL fixed-point wrapper on small maps with a known fixed point,
+// the PFEM step on moving configurations (convergence, independence of the fixed point
+// from the iteration used, momentum balance, the failure contract, ballistic particles),
+// and the checks of system/pfemSolution's step settings.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/InputError.hpp"
+#include "fem/LatticeTank.hpp"
+#include "fem/P1Element.hpp"
+#include "io/Dictionary.hpp"
+#include "solve/FixedPointIteration.hpp"
+#include "solve/PfemStepSolver.hpp"
+
+namespace pfem {
+namespace {
+
+// Unknowns of very different size (s_k from 1e-3 to 1e3), each with z = c_k cos z in its
+// scaled value z = y_k / s_k; the plain iteration contracts by |c_k sin z*_k| <= 0.4.
+constexpr int unknowns = 24;
+double coefficient(int k) { return 0.3 + 0.4 * k / unknowns; }
+double size(int k) { return std::pow(10.0, (k % 7) - 3); }
+
+FixedPointIteration::Map cosineMap() {
+  return [](const Eigen::VectorXd& y, Eigen::VectorXd& g) {
+    g.resize(unknowns);
+    for (int k = 0; k < unknowns; ++k) g[k] = size(k) * coefficient(k) * std::cos(y[k] / size(k));
+    return true;
+  };
+}
+
+double cosineFixedPoint(double c) {  // Newton on z - c cos z
+  double z = 0.5;
+  for (int i = 0; i < 50; ++i) z -= (z - c * std::cos(z)) / (1 + c * std::sin(z));
+  return z;
+}
+
+Eigen::VectorXd cosineScale() {
+  Eigen::VectorXd s(unknowns);
+  for (int k = 0; k < unknowns; ++k) s[k] = 1.0 / size(k);
+  return s;
+}
+
+TEST(FixedPointIteration, ConvergesOnScaledUnknownsAndAndersonIsFaster) {
+  FixedPointIteration iteration;
+  int iterations[2];
+  for (int depth : {0, 3}) {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(unknowns);
+    const auto r = iteration.solve(y, cosineScale(), cosineMap(), depth, 1e-10, 100);
+    ASSERT_TRUE(r.converged) << r.failure;
+    EXPECT_LE(r.updateNorm, 1e-10);
+    // An update below 1e-10 with contraction <= 0.4 leaves an error below 0.7e-10.
+    for (int k = 0; k < unknowns; ++k)
+      EXPECT_NEAR(y[k] / size(k), cosineFixedPoint(coefficient(k)), 1e-10) << k;
+    iterations[depth > 0] = r.iterations;
+  }
+  EXPECT_GE(iterations[0], 20);  // 0.4^20 ~ 1e-8
+  EXPECT_LT(iterations[1], iterations[0]);
+}
+
+TEST(FixedPointIteration, AndersonDepthIsCappedBelowTheSize) {
+  // With more history than unknowns the least-squares problem is rank-deficient.
+  FixedPointIteration iteration;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(2);
+  const FixedPointIteration::Map map = [](const Eigen::VectorXd& v, Eigen::VectorXd& g) {
+    g = (0.5 * v.array().cos()).matrix();
+    return true;
+  };
+  const auto r = iteration.solve(y, Eigen::VectorXd::Ones(2), map, 5, 1e-12, 30);
+  ASSERT_TRUE(r.converged) << r.failure;
+  EXPECT_NEAR(y[0], cosineFixedPoint(0.5), 1e-11);
+  EXPECT_LT(r.iterations, 20);
+}
+
+TEST(FixedPointIteration, ReportsMapFailuresDivergenceAndExceptions) {
+  FixedPointIteration iteration;
+  const Eigen::VectorXd scale = Eigen::VectorXd::Ones(3);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(3);
+  std::string why;
+  int calls = 0;
+  const FixedPointIteration::Map failing = [&](const Eigen::VectorXd& v, Eigen::VectorXd& g) {
+    g = v;
+    if (++calls == 2) {
+      why = "cannot evaluate here";
+      return false;
+    }
+    g.array() += 1.0;
+    return true;
+  };
+  auto r = iteration.solve(y, scale, failing, 3, 1e-8, 20, &why);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.failure, "cannot evaluate here");
+
+  const FixedPointIteration::Map diverging = [](const Eigen::VectorXd& v, Eigen::VectorXd& g) {
+    g = 2.0 * v;
+    g.array() += 1.0;
+    return true;
+  };
+  y.setZero();
+  r = iteration.solve(y, scale, diverging, 0, 1e-8, 7);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.iterations, 7);
+  EXPECT_NE(r.failure.find("no convergence in 7 iterations"), std::string::npos) << r.failure;
+
+  const FixedPointIteration::Map throwing = [](const Eigen::VectorXd&, Eigen::VectorXd&) -> bool {
+    throw std::runtime_error("from the map");
+  };
+  EXPECT_THROW(iteration.solve(y, scale, throwing, 3, 1e-8, 5), std::runtime_error);
+  // Still usable afterwards, with another size.
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(unknowns);
+  r = iteration.solve(z, cosineScale(), cosineMap(), 3, 1e-10, 50);
+  EXPECT_TRUE(r.converged);
+}
+
+TransportProperties water() {
+  TransportProperties t;
+  MaterialProperties m;
+  m.name = "water";
+  m.transportModel = "Newtonian";
+  m.rho = 1000.0;
+  m.mu = 1e-3;
+  t.materials.push_back(m);
+  return t;
+}
+
+constexpr double a = 0.05715, g = 9.81;
+
+CaseState damBreakColumn() {
+  fem::LatticeTankOptions o;
+  o.columns = 8;
+  o.rows = 16;
+  o.spacing = a / 8;
+  o.tankColumns = 40;
+  o.wallRows = 20;
+  o.jitter = 0.1;
+  return fem::makeLatticeTank(o);
+}
+
+void move(Nodes& nodes, double dt) {
+  for (std::size_t n = 0; n < nodes.size(); ++n) nodes.x[n] += dt * nodes.u[n];
+}
+
+TEST(PfemStepSolver, DamBreakStepsConvergeInFewIterations) {
+  // dt at Courant 0.5 of the collapse velocity sqrt(2 g a); 15 steps (t = 0.025 s) of the
+  // collapse on the initial mesh (the caller would remesh; a corner element inverts at 18).
+  const double dt = 0.5 * (a / 8) / std::sqrt(2 * g * a);
+  for (Refactorization refactorize : {Refactorization::everyIteration, Refactorization::whenSlow}) {
+    SCOPED_TRACE(refactorize == Refactorization::whenSlow ? "whenSlow" : "everyIteration");
+    CaseState state = damBreakColumn();
+    StepSettings settings;
+    settings.refactorize = refactorize;
+    PfemStepSolver solver(settings, water());
+    int total = 0, factorizations = 0;
+    for (int step = 0; step < 15; ++step) {
+      const StepReport r = solver.solve(state.nodes, state.triangles, dt, Vector(0, -g), step == 0);
+      ASSERT_TRUE(r.converged) << "step " << step << ": " << r.failure;
+      EXPECT_LE(r.residual, settings.tolerance);
+      // Picard converges by a factor ~0.02-0.06 per iteration at this Courant number
+      // (geometry only): 2-5 iterations; the chord with an older factorization needs more.
+      EXPECT_LE(r.iterations, refactorize == Refactorization::whenSlow ? 8 : 5) << step;
+      total += r.iterations;
+      factorizations += r.factorizations;
+      move(state.nodes, dt);
+    }
+    if (refactorize == Refactorization::whenSlow) {
+      EXPECT_LT(factorizations, 15);  // it does keep factorizations across steps
+    } else {
+      EXPECT_EQ(factorizations, total);
+    }
+  }
+}
+
+TEST(PfemStepSolver, TheFixedPointDoesNotDependOnTheIteration) {
+  // Advance a few steps so that the column moves, then take the same step three ways.
+  CaseState state = damBreakColumn();
+  const double dt = 0.5 * (a / 8) / std::sqrt(2 * g * a);
+  {
+    PfemStepSolver warmUp(StepSettings{}, water());
+    for (int step = 0; step < 8; ++step) {
+      ASSERT_TRUE(
+          warmUp.solve(state.nodes, state.triangles, dt, Vector(0, -g), step == 0).converged);
+      move(state.nodes, dt);
+    }
+  }
+  std::vector<Nodes> results;
+  for (int variant = 0; variant < 3; ++variant) {
+    StepSettings settings;
+    settings.tolerance = 1e-10;
+    settings.nonlinearSolver =
+        variant == 1 ? NonlinearSolverType::fixedPoint : NonlinearSolverType::anderson;
+    settings.refactorize =
+        variant == 2 ? Refactorization::everyIteration : Refactorization::whenSlow;
+    settings.linearSolver =
+        variant == 2 ? LinearSolverType::umfpack : LinearSolverType::staticPivotLU;
+    PfemStepSolver solver(settings, water());
+    Nodes nodes = state.nodes;
+    const StepReport r = solver.solve(nodes, state.triangles, dt, Vector(0, -g), true);
+    ASSERT_TRUE(r.converged) << r.failure;
+    results.push_back(nodes);
+  }
+  // The scaled update is below 1e-10; with contraction < 0.1 the distance to the fixed
+  // point is about as small: 1e-9 of Uref (~0.75 m/s) and of pref (~1.1e3 Pa) is ample.
+  for (int variant = 1; variant < 3; ++variant)
+    for (std::size_t n = 0; n < state.nodes.size(); ++n) {
+      EXPECT_LT((results[variant].u[n] - results[0].u[n]).norm(), 1e-9);
+      EXPECT_NEAR(results[variant].p[n], results[0].p[n], 1e-6);
+    }
+}
+
+TEST(PfemStepSolver, FreeBlobKeepsItsMomentumBalance) {
+  // A blob in flight (no walls), spinning and shearing: the momentum equations summed over
+  // the nodes leave Σ m_a (u_a - u^n_a) = dt Σ m_a b (the viscous and pressure forces
+  // are internal), with the lumped masses m_a of the configuration x^n + dt u^{n+1}.
+  fem::LatticeTankOptions o;  // borrow the lattice, then drop the walls
+  o.columns = 8;
+  o.rows = 8;
+  o.spacing = 0.01;
+  o.tankColumns = 9;
+  o.wallRows = 8;
+  o.jitter = 0.15;
+  CaseState tank = fem::makeLatticeTank(o);
+  CaseState blob;
+  std::vector<int> index(tank.nodes.size(), -1);
+  for (std::size_t n = 0; n < tank.nodes.size(); ++n) {
+    if (tank.nodes.isWall(n)) continue;
+    const Vector x = tank.nodes.x[n];
+    const Vector u(-8.0 * (x.y() - 0.045) + 0.1, 8.0 * (x.x() - 0.045) + 0.3 * x.x());
+    index[n] = static_cast<int>(blob.nodes.add(x, u, o.spacing, blob.nodes.size(), 0, -1, 0));
+  }
+  for (const Triangle& t : tank.triangles)
+    if (index[t[0]] >= 0 && index[t[1]] >= 0 && index[t[2]] >= 0)
+      blob.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
+  blob.nodes.materialNames = {"water"};
+  // Free surface: nodes on the blob's outer lattice lines.
+  for (std::size_t n = 0; n < blob.nodes.size(); ++n) {
+    const Vector x = blob.nodes.x[n] / o.spacing;
+    if (std::abs(x.x() - 1) < 0.3 || std::abs(x.x() - 8) < 0.3 || std::abs(x.y() - 1) < 0.3 ||
+        std::abs(x.y() - 8) < 0.3)
+      blob.nodes.flags[n] = NodeFlag::freeSurface;
+  }
+  StepSettings settings;
+  settings.tolerance = 1e-12;
+  PfemStepSolver solver(settings, water());
+  const Vector b(0.0, -g);
+  const double dt = 2e-3;
+  const Nodes before = blob.nodes;
+  const StepReport r = solver.solve(blob.nodes, blob.triangles, dt, b, true);
+  ASSERT_TRUE(r.converged) << r.failure;
+  std::vector<double> mass(blob.nodes.size(), 0.0);
+  fem::ElementGeometry geometry;
+  for (const Triangle& t : blob.triangles) {
+    fem::ElementPositions x;
+    for (int k = 0; k < 3; ++k) x[k] = before.x[t[k]] + dt * blob.nodes.u[t[k]];
+    ASSERT_TRUE(fem::computeGeometry(x, geometry));
+    for (int k : t) mass[k] += 1000.0 * geometry.measure / 3;
+  }
+  Vector change = Vector::Zero(), expected = Vector::Zero();
+  double totalMass = 0.0;
+  for (std::size_t n = 0; n < blob.nodes.size(); ++n) {
+    change += mass[n] * (blob.nodes.u[n] - before.u[n]);
+    expected += dt * mass[n] * b;
+    totalMass += mass[n];
+  }
+  // Against the momentum change of the gravity alone, 2e-3 * 9.81 * M: the spin makes
+  // changes of u of ~0.1 m/s per node that must cancel in the sum.
+  EXPECT_LT((change - expected).norm(), 1e-9 * totalMass);
+  EXPECT_GT(r.iterations, 1);
+}
+
+TEST(PfemStepSolver, FailureLeavesTheNodesUnchanged) {
+  CaseState state = damBreakColumn();
+  // A velocity field that squashes the column into the bed within the step.
+  for (std::size_t n = 0; n < state.nodes.size(); ++n)
+    if (!state.nodes.isWall(n)) state.nodes.u[n] = Vector(0.0, -50.0 * state.nodes.x[n].y());
+  const Nodes before = state.nodes;
+  PfemStepSolver solver(StepSettings{}, water());
+  const StepReport r = solver.solve(state.nodes, state.triangles, 0.05, Vector(0, -g), true);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.failure.find("inverted"), std::string::npos) << r.failure;
+  EXPECT_EQ(state.nodes.u, before.u);
+  EXPECT_EQ(state.nodes.p, before.p);
+  EXPECT_EQ(state.nodes.x, before.x);
+  // The same solver then takes a sensible step on the same mesh.
+  state.nodes.u.assign(state.nodes.size(), Vector::Zero());
+  EXPECT_TRUE(solver.solve(state.nodes, state.triangles, 1e-3, Vector(0, -g), false).converged);
+}
+
+TEST(PfemStepSolver, ParticlesInNoTriangleFlyBallistically) {
+  CaseState state = damBreakColumn();
+  const std::size_t flying =
+      state.nodes.add(Vector(0.2, 0.1), Vector(1.0, 0.5), a / 8, 99999, 0, -1, NodeFlag::isolated);
+  state.nodes.p[flying] = 123.0;
+  PfemStepSolver solver(StepSettings{}, water());
+  const double dt = 1e-3;
+  ASSERT_TRUE(solver.solve(state.nodes, state.triangles, dt, Vector(0, -g), true).converged);
+  EXPECT_NEAR((state.nodes.u[flying] - Vector(1.0, 0.5 - dt * g)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(state.nodes.p[flying], 0.0);
+  for (std::size_t n = 0; n < state.nodes.size(); ++n)
+    if (state.nodes.isWall(n)) {
+      EXPECT_EQ(state.nodes.u[n], Vector::Zero());
+    }
+}
+
+TEST(PfemStepSolver, RefusesAChangedMeshAnnouncedAsUnchanged) {
+  CaseState state = damBreakColumn();
+  PfemStepSolver solver(StepSettings{}, water());
+  ASSERT_TRUE(solver.solve(state.nodes, state.triangles, 1e-3, Vector(0, -g), true).converged);
+  std::swap(state.triangles[0][1], state.triangles[0][2]);  // a different mesh
+  EXPECT_THROW(solver.solve(state.nodes, state.triangles, 1e-3, Vector(0, -g), false),
+               std::logic_error);
+  state.nodes.flags[5] ^= NodeFlag::freeSurface;  // or different boundary conditions
+  EXPECT_THROW(solver.solve(state.nodes, state.triangles, 1e-3, Vector(0, -g), false),
+               std::logic_error);
+}
+
+TEST(PfemStepSolver, RefusesMaterialsItCannotModelYet) {
+  TransportProperties t = water();
+  MaterialProperties landslide;
+  landslide.name = "landslide";
+  landslide.transportModel = "BinghamMohrCoulomb";
+  landslide.rho = 1379;
+  landslide.mu = 1;
+  t.materials.push_back(landslide);
+  try {
+    PfemStepSolver solver(StepSettings{}, t);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.keyPath(), "landslide/transportModel");
+    EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos);
+  }
+  t.materials[1].transportModel = "Newtonian";
+  t.materials[1].rho = -1;
+  EXPECT_THROW(PfemStepSolver(StepSettings{}, t), InputError);
+}
+
+// --- system/pfemSolution: the step settings -------------------------------------------
+
+StepSettings readSettings(const std::string& text) {
+  return StepSettings::read(Dictionary::fromString(text, "pfemSolution"));
+}
+
+void expectInputError(const std::string& text, const std::string& keyPath,
+                      const std::string& messagePart) {
+  try {
+    readSettings(text);
+    FAIL() << "expected an InputError for: " << text;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.keyPath(), keyPath) << e.what();
+    EXPECT_NE(std::string(e.what()).find(messagePart), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pfemSolution:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StepSettings, DefaultsAndValues) {
+  const StepSettings defaults = readSettings("remeshing { alpha 1.3; }");
+  EXPECT_EQ(defaults.nonlinearSolver, NonlinearSolverType::anderson);
+  EXPECT_EQ(defaults.tolerance, 1e-6);
+  EXPECT_EQ(defaults.maxIterations, 20);
+  EXPECT_EQ(defaults.andersonDepth, 3);
+  EXPECT_EQ(defaults.refactorize, Refactorization::whenSlow);
+  EXPECT_EQ(defaults.linearSolver, LinearSolverType::staticPivotLU);
+  EXPECT_EQ(defaults.tauFactor, 1.0);
+  EXPECT_TRUE(defaults.includeInertia);
+
+  const StepSettings s = readSettings(
+      "nonlinear { solver fixedPoint; tolerance 1e-8; maxIterations 30; andersonDepth 5; "
+      "refactorize everyStep; }\n"
+      "linear { solver umfpack; }\n"
+      "stabilization { tauFactor 3; includeInertia no; }");
+  EXPECT_EQ(s.nonlinearSolver, NonlinearSolverType::fixedPoint);
+  EXPECT_EQ(s.tolerance, 1e-8);
+  EXPECT_EQ(s.maxIterations, 30);
+  EXPECT_EQ(s.andersonDepth, 5);
+  EXPECT_EQ(s.refactorize, Refactorization::everyStep);
+  EXPECT_EQ(s.linearSolver, LinearSolverType::umfpack);
+  EXPECT_EQ(s.tauFactor, 3.0);
+  EXPECT_FALSE(s.includeInertia);
+}
+
+TEST(StepSettings, BadInputNamesTheKey) {
+  expectInputError("nonlinear { tolerence 1e-6; }", "nonlinear/tolerence", "tolerance");
+  expectInputError("nonlinear { tolerance -1e-6; }", "nonlinear/tolerance", "positive");
+  expectInputError("nonlinear { maxIterations 0; }", "nonlinear/maxIterations", ">= 1");
+  expectInputError("nonlinear { andersonDepth 0; }", "nonlinear/andersonDepth", ">= 1");
+  expectInputError("nonlinear { solver newton; }", "nonlinear/solver", "fixedPoint | anderson");
+  expectInputError("nonlinear { solver andersen; }", "nonlinear/solver", "did you mean 'anderson'");
+  expectInputError("nonlinear { refactorize sometimes; }", "nonlinear/refactorize", "whenSlow");
+  expectInputError("linear { solver umfpak; }", "linear/solver", "did you mean 'umfpack'");
+  expectInputError("linear { solver klu; ordering amd; }", "linear/ordering", "");
+  expectInputError("stabilization { tauFactor 0; }", "stabilization/tauFactor", "positive");
+  expectInputError("stabilization { tauFactor 2; }", "stabilization/tauFactor", "below 2");
+  expectInputError("stabilization { includeInertia maybe; }", "stabilization/includeInertia", "");
+}
+
+}  // namespace
+}  // namespace pfem
