@@ -39,9 +39,7 @@ double largestDifference(const CaseState& a, const CaseState& b) {
 CaseState finalState(const CaseRunner& c) { return readTimeFolder(listTimeFolders(c.dir()).back().path); }
 }  // namespace
 
-// Disabled while issue #3 is open: the restarted run differs from the straight one by
-// 5e-9 (not round-off yet); some step-solver state outlives a step.
-TEST(Restart, DISABLED_RestartAtAWriteTimeEqualsAStraightRun) {
+TEST(Restart, RestartAtAWriteTimeEqualsAStraightRun) {
   CaseRunner straight("damBreak", "-straight");
   coarseDamBreak(straight, "0.1");
   ASSERT_EQ(straight.run("blockPfemMesh").exitStatus, 0);
@@ -93,8 +91,5 @@ TEST(Restart, KilledRunLeavesCompleteFoldersAndRestarts) {
     const auto r = killed.run("pfemFoamLikeSolver", "-overwrite");
     ASSERT_EQ(r.exitStatus, 0) << r.output;
   }
-  // Equality with the straight run to round-off is the disabled test above (issue #3).
-  const CaseState a = finalState(straight), b = finalState(killed);
-  EXPECT_DOUBLE_EQ(b.time, 0.1);
-  EXPECT_EQ(a.timeIndex, b.timeIndex);
+  EXPECT_LE(largestDifference(finalState(straight), finalState(killed)), 1e-12);
 }
