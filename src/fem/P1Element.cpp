@@ -18,6 +18,17 @@ bool computeGeometry(const ElementPositions& x, ElementGeometry& geometry) {
   geometry.gradients[1] = Vector(e2.y(), -e2.x()) * inverse;
   geometry.gradients[2] = Vector(-e1.y(), e1.x()) * inverse;
   geometry.gradients[0] = -(geometry.gradients[1] + geometry.gradients[2]);
+  const double share = -geometry.measure / nodesPerElement;
+  for (int b = 0; b < nodesPerElement; ++b) geometry.divergence[b] = share * geometry.gradients[b];
+  return true;
+}
+
+bool setMidpointDivergence(const ElementPositions& start, ElementGeometry& geometry) {
+  ElementGeometry old;
+  if (!computeGeometry(start, old)) return false;
+  // -A ∇N_b/(dim+1) at the midpoint = mean of the values at both ends (linear in x).
+  for (int b = 0; b < nodesPerElement; ++b)
+    geometry.divergence[b] = 0.5 * (geometry.divergence[b] + old.divergence[b]);
   return true;
 }
 
@@ -124,7 +135,7 @@ void computeElementSystem(const ElementGeometry& g, const ElementCoefficients& c
 #pragma GCC unroll 4
         for (int i = 0; i < dim; ++i)
           K(localDof(a, i), localDof(b, j)) = viscous * gb[i] * ga[j] + (i == j ? diagonal : 0.0);
-        K(localDof(a, pressureComponent), localDof(b, j)) = coupling * gb[j] + inertia * ga[j];
+        K(localDof(a, pressureComponent), localDof(b, j)) = g.divergence[b][j] + inertia * ga[j];
       }
       for (int i = 0; i < dim; ++i)
         K(localDof(a, i), localDof(b, pressureComponent)) = coupling * ga[i];
@@ -148,7 +159,7 @@ void computeElementResidual(const ElementGeometry& g, const ElementCoefficients&
   const double force = c.density * A * nodeShare;
   Tensor gradient = Tensor::Zero();  // ∂u_i/∂x_j
   Vector pressureGradient = Vector::Zero(), sum = Vector::Zero(), oldSum = Vector::Zero();
-  double pressureSum = 0.0;
+  double pressureSum = 0.0, divergenceRow = 0.0;
 #pragma GCC unroll 4
   for (int b = 0; b < nodesPerElement; ++b) {
     const Vector u = y.segment<dim>(localDof(b, 0));
@@ -158,9 +169,9 @@ void computeElementResidual(const ElementGeometry& g, const ElementCoefficients&
     pressureSum += p;
     sum += u;
     oldSum += oldVelocity[b];
+    divergenceRow += g.divergence[b].dot(u);
   }
   const Tensor stress = (A * c.viscosity) * (gradient + gradient.transpose());  // 2 A eta D
-  const double divergenceRow = coupling * gradient.trace();
   const Vector stabilization = laplace * (pressureGradient - c.density * bodyForce);
 #pragma GCC unroll 4
   for (int a = 0; a < nodesPerElement; ++a) {

@@ -35,12 +35,26 @@ constexpr int localDof(int node, int component) { return node * dofsPerNode + co
 struct ElementGeometry {
   double measure = 0.0;                           // area in 2D (signed before the check)
   std::array<Vector, nodesPerElement> gradients;  // ∇N_a, constant on the element
+  // The continuity rows -∫ q div u = Σ_b divergence[b]·u_b for every q = N_a: by default
+  // -A/(dim+1) ∇N_b of this configuration (set by computeGeometry); setMidpointDivergence
+  // takes them from the midpoint configuration instead.
+  std::array<Vector, nodesPerElement> divergence;
 };
 
 // Area and shape-function gradients of a triangle. Returns false (and leaves the signed
 // area in `geometry.measure`) when the triangle is degenerate or inverted (area <= 0
 // with the nodes counter-clockwise): the configuration is then not admissible.
 bool computeGeometry(const ElementPositions& x, ElementGeometry& geometry);
+
+// Evaluates the divergence of the continuity rows on the midpoint configuration
+// x^{n+1/2} = (x^n + x^{n+1})/2 instead of x^{n+1}. A triangle moving with a constant
+// velocity gradient G over the step changes its area by A^n (dt tr G + dt^2 det G) =
+// dt A^{n+1/2} div^{n+1/2} u exactly, while the divergence at n+1 leaves a -dt^2 det G A
+// per step: a systematic volume gain in straining flow (det G < 0, a collapsing column),
+// a loss in rotation. A ∇N_b is linear in the positions, so the midpoint weights are the
+// mean of those at x^n and x^{n+1}. Returns false if the midpoint triangle is degenerate
+// (then the weights of x^{n+1} stay).
+bool setMidpointDivergence(const ElementPositions& start, ElementGeometry& geometry);
 
 // Element size used by the stabilization: h = sqrt(2 A) in 2D. It equals the spacing of
 // the square lattice the mesher starts from (a right triangle of legs h has A = h^2/2) and,

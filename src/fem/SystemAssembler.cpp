@@ -126,7 +126,7 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
   coefficients.inertiaInStabilization = parameters.inertiaInStabilization;
   ElementMatrix K;
   ElementVector f;
-  ElementPositions x;
+  ElementPositions x, xStart;
   ElementVelocities uOld;
   for (std::size_t e = 0; e < elements_.size(); ++e) {
     const Triangle& t = elements_[e];
@@ -135,6 +135,10 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
       uOld[a] = oldVelocity[t[a]];
     }
     if (!computeGeometry(x, geometry)) return static_cast<long>(e);
+    if (parameters.startPositions) {
+      for (int a = 0; a < nodesPerElement; ++a) xStart[a] = (*parameters.startPositions)[t[a]];
+      setMidpointDivergence(xStart, geometry);
+    }
     coefficients.density = elementDensity[e];
     coefficients.viscosity = elementViscosity[e];
     coefficients.tau =
@@ -174,7 +178,7 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
   coefficients.dt = parameters.dt;
   coefficients.inertiaInStabilization = parameters.inertiaInStabilization;
   ElementVector local, elementResidual;
-  ElementPositions x;
+  ElementPositions x, xStart;
   ElementVelocities uOld;
   for (std::size_t e = 0; e < elements_.size(); ++e) {
     const Triangle& t = elements_[e];
@@ -183,6 +187,10 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
       uOld[a] = oldVelocity[t[a]];
     }
     if (!computeGeometry(x, geometry)) return static_cast<long>(e);
+    if (parameters.startPositions) {
+      for (int a = 0; a < nodesPerElement; ++a) xStart[a] = (*parameters.startPositions)[t[a]];
+      setMidpointDivergence(xStart, geometry);
+    }
     coefficients.density = elementDensity[e];
     coefficients.viscosity = elementViscosity[e];
     coefficients.tau =

@@ -21,6 +21,9 @@ struct AssemblyParameters {
   Vector bodyForce = Vector::Zero();  // b = g - a_ground(t)
   double tauFactor = 1.0;
   bool inertiaInStabilization = true;
+  // x^n of all nodes: when given, the continuity rows take their divergence on the
+  // midpoint configuration (setMidpointDivergence), which conserves each element's area.
+  const std::vector<Vector>* startPositions = nullptr;
 };
 
 class SystemAssembler {

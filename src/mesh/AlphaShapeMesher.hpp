@@ -39,9 +39,9 @@ class AlphaShapeMesher {
 void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles);
 
 // Drops the triangles made of two wall nodes and one free-surface particle that reach
-// past the free surface along the wall: the particle shares one of the wall nodes (the
-// inner one) with another triangle and lies level with it, not with the other (outer)
-// one. Such a triangle is air between a wall and a free surface that meets it (above the
+// past the free surface along the wall: the particle shares neither wall node with another
+// triangle (it grazes the wall, like a front's tip), or it shares one (the inner one) and
+// lies level with it, not with the other (outer) one. Such a triangle is air between a wall and a free surface that meets it (above the
 // waterline in a corner, beyond the toe of a column on the bed): its free edge would
 // carry a non-zero pressure (the pressure is linear in it, p = 0 at the particle only), a
 // spurious traction that sets water at rest in motion. Where the particle is level with

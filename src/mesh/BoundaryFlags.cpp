@@ -104,7 +104,13 @@ std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangl
     if (count != 2 || !(nodes.flags[particle] & NodeFlag::freeSurface)) continue;
     const bool shared0 = sharedElsewhere(particle, walls[0], e);
     const bool shared1 = sharedElsewhere(particle, walls[1], e);
-    if (shared0 == shared1) continue;  // not a corner of the fluid
+    if (shared0 && shared1) continue;  // the particle is held by both: fluid on both sides
+    if (!shared0 && !shared1) {
+      // The particle touches the wall only through this triangle: a free-surface particle
+      // grazing the wall (a front's tip, a drop landing); the triangle is the air beside it.
+      drop[e] = true, ++dropped;
+      continue;
+    }
     const int inner = shared0 ? walls[0] : walls[1];
     const int outer = shared0 ? walls[1] : walls[0];
     // The particle level with the inner node: the triangle reaches past the free surface

@@ -1,6 +1,7 @@
 #include "mesh/ParticleSpacing.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "core/PointGrid.hpp"
 
@@ -44,6 +45,42 @@ SpacingReport mergeCloseParticles(CaseState& state, double minDistance) {
   }
   if (report.merged + report.removedAtWalls > 0) removeNodes(state, keep);
   return report;
+}
+
+std::size_t insertParticlesOnLongEdges(CaseState& state, double maxEdgeLength) {
+  if (maxEdgeLength <= 0) return 0;
+  Nodes& n = state.nodes;
+  // Long edges, each listed once per triangle that holds it: an edge listed twice is
+  // inside the fluid. Boundary edges get no particle: one there would let the alpha shape
+  // grow into the air beside it.
+  std::vector<std::pair<int, int>> listed;
+  for (const Triangle& t : state.triangles)
+    for (int k = 0; k < 3; ++k) {
+      int a = t[k], b = t[(k + 1) % 3];
+      if (n.isWall(a) && n.isWall(b)) continue;
+      const double limit = maxEdgeLength * 0.5 * (n.h[a] + n.h[b]);
+      if ((n.x[a] - n.x[b]).squaredNorm() <= limit * limit) continue;
+      if (a > b) std::swap(a, b);
+      listed.emplace_back(a, b);
+    }
+  std::sort(listed.begin(), listed.end());
+  std::vector<std::pair<int, int>> edges;
+  for (std::size_t k = 0; k + 1 < listed.size(); ++k)
+    if (listed[k] == listed[k + 1]) edges.push_back(listed[k++]);
+  if (edges.empty()) return 0;
+  std::int64_t nextId = 0;
+  for (std::int64_t id : n.id) nextId = std::max(nextId, id + 1);
+  for (const auto& [a, b] : edges) {
+    const int owner = n.isWall(a) ? b : a;  // the particle end gives material and flags
+    const std::size_t k =
+        n.add(0.5 * (n.x[a] + n.x[b]), 0.5 * (n.u[a] + n.u[b]), 0.5 * (n.h[a] + n.h[b]),
+              nextId++, n.material[owner], -1, 0);
+    n.p[k] = 0.5 * (n.p[a] + n.p[b]);
+    if (!n.elasticStress.empty())
+      for (int c = 0; c < 3; ++c)
+        n.elasticStress[k][c] = 0.5 * (n.elasticStress[a][c] + n.elasticStress[b][c]);
+  }
+  return edges.size();
 }
 
 }  // namespace pfem

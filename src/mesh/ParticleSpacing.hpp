@@ -19,4 +19,13 @@ struct SpacingReport {
 
 SpacingReport mergeCloseParticles(CaseState& state, double minDistance);
 
+// The other half of keeping the spacing: in a stretching flow the particles drift apart
+// until the alpha shape rejects the triangles between them and the fluid loses volume
+// (holes open inside it, the front tears). After a mesh is made, every edge of a kept
+// triangle longer than maxEdgeLength h (h the mean of its two nodes) that is not a wall
+// edge gets a new particle at its midpoint, with velocity, pressure and elastic stress
+// interpolated along the edge and the material of its particle end (of the first when both
+// are particles). The caller then meshes again. Returns how many particles were added.
+std::size_t insertParticlesOnLongEdges(CaseState& state, double maxEdgeLength);
+
 }  // namespace pfem

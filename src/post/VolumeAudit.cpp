@@ -49,9 +49,9 @@ void VolumeAudit::record(double time, const std::vector<double>& areas) {
     row.push_back(drift);
     finalPerMaterial_[m] = drift;
     maxPerMaterial_[m] = std::max(maxPerMaterial_[m], std::abs(drift));
-    current_ = std::max(current_, std::abs(drift));
+    if (std::abs(drift) > std::abs(current_)) current_ = drift;
   }
-  max_ = std::max(max_, current_);
+  max_ = std::max(max_, std::abs(current_));
   file_.append(row);
 }
 

@@ -21,7 +21,8 @@ class VolumeAudit {
   void record(double time, const std::vector<double>& areas);
   void flush() const { file_.flush(); }
 
-  // Largest |V - V0| / V0 over materials, now and over the run.
+  // (V - V0) / V0 of the material that drifted most, with its sign, now; and the
+  // largest |V - V0| / V0 over materials and the run.
   double currentDrift() const { return current_; }
   double maxDrift() const { return max_; }
   double maxDrift(std::size_t material) const { return maxPerMaterial_[material]; }

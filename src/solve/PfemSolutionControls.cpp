@@ -14,11 +14,12 @@ double positive(const Dictionary& d, const std::string& key, double fallback) {
 
 PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
   dict.checkKeys({"FoamFile", "remeshing", "timeStepping", "walls", "domain", "nonlinear",
-                  "linear", "stabilization"});
+                  "linear", "stabilization", "continuity"});
   PfemSolutionControls c;
   if (const Dictionary* r = dict.findDict("remeshing")) {
     r->checkKeys({"alpha", "qualityDrop", "minQuality", "contactDistance",
-                  "maxStepsBetweenRemeshes", "remeshEveryStep", "minParticleDistance"});
+                  "maxStepsBetweenRemeshes", "remeshEveryStep", "minParticleDistance",
+                  "maxEdgeLength"});
     RemeshingControls& m = c.remeshing;
     m.alpha = positive(*r, "alpha", m.alpha);
     if (m.alpha < 1.0 / std::sqrt(2.0))
@@ -39,6 +40,10 @@ PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
     m.minParticleDistance = r->getOrDefault<double>("minParticleDistance", m.minParticleDistance);
     if (!(m.minParticleDistance >= 0 && m.minParticleDistance < 1))
       r->error("minParticleDistance", "expected a fraction of h in [0, 1)");
+    m.maxEdgeLength = r->getOrDefault<double>("maxEdgeLength", m.maxEdgeLength);
+    if (!(m.maxEdgeLength == 0 || m.maxEdgeLength > 2 * m.minParticleDistance + 1))
+      r->error("maxEdgeLength", "expected 0 (off) or a length (times h) above "
+                                "1 + 2 minParticleDistance, so that halves are not merged again");
   }
   if (const Dictionary* t = dict.findDict("timeStepping")) {
     t->checkKeys({"minDeltaT", "maxIncrease"});

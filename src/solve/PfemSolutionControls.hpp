@@ -12,6 +12,7 @@
 //                               // to a node it is not connected to (new contact)
 //       maxStepsBetweenRemeshes 20;
 //       minParticleDistance 0.1;  // at a remesh, merge particles closer than this (times h)
+//       maxEdgeLength    1.5;   // ... and add one in the middle of longer mesh edges (times h)
 //       remeshEveryStep  no;    // the classic PFEM choice; costs a triangulation per step
 //   }
 //   timeStepping { minDeltaT 1e-7; maxIncrease 1.2; }
@@ -32,6 +33,7 @@ struct RemeshingControls {
   double contactDistance = 0.8;
   int maxStepsBetweenRemeshes = 20;
   double minParticleDistance = 0.1;
+  double maxEdgeLength = 1.5;  // 0: never add particles
   bool remeshEveryStep = false;
 };
 

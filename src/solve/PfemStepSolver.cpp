@@ -326,8 +326,9 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
   const bool extrapolated = m.extrapolate(nodes, dt);
   m.computeScale(nodes, dt, bodyForce);
 
-  const fem::AssemblyParameters parameters{dt, bodyForce, m.settings.tauFactor,
-                                           m.settings.includeInertia};
+  const fem::AssemblyParameters parameters{
+      dt, bodyForce, m.settings.tauFactor, m.settings.includeInertia,
+      m.settings.midpointDivergence ? &nodes.x : nullptr};
   const FixedPointIteration::Map map = [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) {
     return m.evaluate(nodes, dt, parameters, y, g);
   };

@@ -71,6 +71,12 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
       d->error("tauFactor", "expected a factor below 2 with includeInertia yes, found " +
                                 std::to_string(s.tauFactor));
   }
+  if (const Dictionary* d = pfemSolution.findDict("continuity")) {
+    d->checkKeys({"divergenceAt"});
+    s.midpointDivergence =
+        choice(*d, "divergenceAt", std::string(s.midpointDivergence ? "midpoint" : "end"),
+               {"midpoint", "end"}) == "midpoint";
+  }
   return s;
 }
 

@@ -12,6 +12,8 @@
 //   }
 //   linear        { solver staticPivotLU; }  // staticPivotLU | klu | umfpack | sparseLU
 //   stabilization { tauFactor 1; includeInertia yes; }
+//   continuity    { divergenceAt midpoint; }    // midpoint | end (of the step); the
+//                 // midpoint conserves each element's area (fem/P1Element.hpp)
 //
 // Every sub-dictionary and key is optional; the defaults are the values above.
 //
@@ -42,6 +44,7 @@ struct StepSettings {
   LinearSolverType linearSolver = LinearSolverType::staticPivotLU;
   double tauFactor = 1.0;
   bool includeInertia = true;
+  bool midpointDivergence = true;
 
   // Reads the `nonlinear`, `linear` and `stabilization` sub-dictionaries of pfemSolution
   // (checkKeys on those only). InputError, with the key path, on a bad value.

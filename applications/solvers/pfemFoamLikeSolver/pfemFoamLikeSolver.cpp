@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
 
     TimeSplit split;
     long steps = 0, remeshes = 0, iterations = 0, retries = 0;
-    std::size_t removed = 0, wallCorrections = 0, merged = 0;
+    std::size_t removed = 0, wallCorrections = 0, merged = 0, inserted = 0;
     bool remeshNow = true;  // the start folder's mesh may come from another alpha
     bool connectivityChanged = true;
     while (state.time < control.endTime * (1 - 1e-12)) {
@@ -132,6 +132,12 @@ int main(int argc, char** argv) {
         removed += spacing.removedAtWalls;
         reorderNodes(state, spatialOrder(state.nodes.x));
         mesher.mesh(state.nodes, state.triangles);
+        if (const std::size_t added =
+                insertParticlesOnLongEdges(state, controls.remeshing.maxEdgeLength)) {
+          inserted += added;
+          reorderNodes(state, spatialOrder(state.nodes.x));
+          mesher.mesh(state.nodes, state.triangles);
+        }
         remeshCriterion.meshChanged(state.nodes, state.triangles);
         split.meshing += clock.seconds();
         connectivityChanged = true;
@@ -202,8 +208,8 @@ int main(int argc, char** argv) {
     std::printf("  nonlinear iterations %ld (%.2f per step)\n", iterations,
                 double(iterations) / std::max(steps, 1L));
     std::printf("  particles removed   %zu (left the domain or met a wall node), merged %zu, "
-                "wall corrections %zu\n",
-                removed, merged, wallCorrections);
+                "added %zu, wall corrections %zu; %zu nodes at the end\n",
+                removed, merged, inserted, wallCorrections, state.nodes.size());
     for (std::size_t m = 0; m < audit.names().size(); ++m)
       std::printf("  volume drift %-10s max %.3e  final %+.3e  (|V - V0|/V0)\n",
                   audit.names()[m].c_str(), audit.maxDrift(m), audit.finalDrift(m));
