@@ -117,7 +117,7 @@ std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangl
     // along the wall. Level with the outer node: it is the fluid's own corner; keep it.
     const Vector along = nodes.x[outer] - nodes.x[inner];
     const double t01 = (nodes.x[particle] - nodes.x[inner]).dot(along) / along.squaredNorm();
-    if (std::abs(t01) < 0.5) drop[e] = true, ++dropped;
+    if (t01 < 0.5) drop[e] = true, ++dropped;
   }
   if (dropped == 0) return 0;
   std::size_t kept = 0;

@@ -58,6 +58,9 @@ std::size_t insertParticlesOnLongEdges(CaseState& state, double maxEdgeLength) {
     for (int k = 0; k < 3; ++k) {
       int a = t[k], b = t[(k + 1) % 3];
       if (n.isWall(a) && n.isWall(b)) continue;
+      // Not next to the free surface either: a particle there lets the alpha shape
+      // bridge dents of the surface that it rejected before (a volume gain).
+      if ((n.flags[a] | n.flags[b] | n.flags[t[(k + 2) % 3]]) & NodeFlag::freeSurface) continue;
       const double limit = maxEdgeLength * 0.5 * (n.h[a] + n.h[b]);
       if ((n.x[a] - n.x[b]).squaredNorm() <= limit * limit) continue;
       if (a > b) std::swap(a, b);

@@ -75,7 +75,7 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
     d->checkKeys({"divergenceAt"});
     s.midpointDivergence =
         choice(*d, "divergenceAt", std::string(s.midpointDivergence ? "midpoint" : "end"),
-               {"midpoint", "end"}) == "midpoint";
+               {"end", "midpoint"}) == "midpoint";
   }
   return s;
 }

@@ -12,8 +12,10 @@
 //   }
 //   linear        { solver staticPivotLU; }  // staticPivotLU | klu | umfpack | sparseLU
 //   stabilization { tauFactor 1; includeInertia yes; }
-//   continuity    { divergenceAt midpoint; }    // midpoint | end (of the step); the
-//                 // midpoint conserves each element's area (fem/P1Element.hpp)
+//   continuity    { divergenceAt end; }    // end | midpoint (of the step). The midpoint
+//                 // conserves the area of an element whose constraint holds exactly
+//                 // (fem/P1Element.hpp), but on damBreak at a/16 it drifted more (5.8%
+//                 // against 1.6% at most), so the end of the step is the default.
 //
 // Every sub-dictionary and key is optional; the defaults are the values above.
 //
@@ -44,7 +46,7 @@ struct StepSettings {
   LinearSolverType linearSolver = LinearSolverType::staticPivotLU;
   double tauFactor = 1.0;
   bool includeInertia = true;
-  bool midpointDivergence = true;
+  bool midpointDivergence = false;
 
   // Reads the `nonlinear`, `linear` and `stabilization` sub-dictionaries of pfemSolution
   // (checkKeys on those only). InputError, with the key path, on a bad value.

@@ -143,7 +143,10 @@ TEST(AlphaShapeMesher, TrianglesOfWallNodesOnlyAreDropped) {
   std::vector<Triangle> triangles;
   const MeshingStatistics statistics = AlphaShapeMesher(1e9).mesh(nodes, triangles);
   EXPECT_EQ(statistics.delaunayTriangles, 3u);
-  ASSERT_EQ(triangles.size(), 2u);
+  // ABC is never kept. BPC and PAC are wall-wall-particle triangles whose particle lies
+  // beyond the inner wall node C (dropWallCornerTriangles): air above a wall, dropped too.
+  EXPECT_TRUE(triangles.empty());
+  EXPECT_TRUE(nodes.flags[3] & NodeFlag::isolated);
   for (const Triangle& t : triangles) {
     EXPECT_NE(std::find(t.begin(), t.end(), 3), t.end());  // each has the particle
     EXPECT_GT(signedTriangleArea(nodes, t), 0.0);
@@ -246,4 +249,24 @@ TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursClose) {
   curve /= double(points.size() - 1);
   EXPECT_GT(shuffled, 0.3);
   EXPECT_LT(curve, 1.5 * h);
+}
+
+TEST(AlphaShapeMesher, WallCornerAboveTheSurfaceIsDroppedAndTheFluidKept) {
+  // A unit square of fluid against a wall x = 0 (wall nodes w0 (0,0), w1 (0,1), w2 (0,2)),
+  // particles p0 (1,0), p1 (1,1) on its free sides. The triangle (w1, p1, w2) is air above
+  // the waterline: p1 is level with w1, which it also shares with the fluid below.
+  Nodes nodes;
+  addWallNode(nodes, {0, 0}, 1.0);  // 0
+  addWallNode(nodes, {0, 1}, 1.0);  // 1
+  addWallNode(nodes, {0, 2}, 1.0);  // 2
+  addParticle(nodes, {1, 0}, 1.0);  // 3
+  addParticle(nodes, {1, 1}, 1.0);  // 4
+  std::vector<Triangle> triangles{{0, 3, 4}, {0, 4, 1}, {1, 4, 2}};
+  setBoundaryFlags(nodes, triangles);
+  EXPECT_EQ(dropWallCornerTriangles(nodes, triangles), 1u);
+  ASSERT_EQ(triangles.size(), 2u);
+  double area = 0;
+  for (const Triangle& t : triangles) area += signedTriangleArea(nodes, t);
+  EXPECT_NEAR(area, 1.0, 1e-15);
+  EXPECT_TRUE(nodes.flags[4] & NodeFlag::freeSurface);
 }

@@ -118,6 +118,7 @@ int main(int argc, char** argv) {
                 timeName(control.endTime, control.timePrecision).c_str(), state.nodes.size());
 
     TimeSplit split;
+    std::vector<double> remeshVolumeChange(state.nodes.materialNames.size(), 0.0);
     long steps = 0, remeshes = 0, iterations = 0, retries = 0;
     std::size_t removed = 0, wallCorrections = 0, merged = 0, inserted = 0;
     bool remeshNow = true;  // the start folder's mesh may come from another alpha
@@ -126,6 +127,7 @@ int main(int argc, char** argv) {
       std::string remeshReason = remeshNow ? (steps == 0 ? "start" : remeshCriterion.reason()) : "";
       if (remeshNow) {
         Stopwatch clock;
+        const std::vector<double> before = materialAreas(state.nodes, state.triangles);
         const SpacingReport spacing =
             mergeCloseParticles(state, controls.remeshing.minParticleDistance);
         merged += spacing.merged;
@@ -139,6 +141,12 @@ int main(int argc, char** argv) {
           mesher.mesh(state.nodes, state.triangles);
         }
         remeshCriterion.meshChanged(state.nodes, state.triangles);
+        // What remeshing itself adds or removes, apart from what the steps do.
+        if (steps > 0) {
+          const std::vector<double> after = materialAreas(state.nodes, state.triangles);
+          for (std::size_t m = 0; m < after.size(); ++m)
+            remeshVolumeChange[m] += after[m] - before[m];
+        }
         split.meshing += clock.seconds();
         connectivityChanged = true;
         ++remeshes;
@@ -211,8 +219,10 @@ int main(int argc, char** argv) {
                 "added %zu, wall corrections %zu; %zu nodes at the end\n",
                 removed, merged, inserted, wallCorrections, state.nodes.size());
     for (std::size_t m = 0; m < audit.names().size(); ++m)
-      std::printf("  volume drift %-10s max %.3e  final %+.3e  (|V - V0|/V0)\n",
-                  audit.names()[m].c_str(), audit.maxDrift(m), audit.finalDrift(m));
+      std::printf("  volume drift %-10s max %.3e  final %+.3e  (|V - V0|/V0), of which "
+                  "remeshing %+.3e\n",
+                  audit.names()[m].c_str(), audit.maxDrift(m), audit.finalDrift(m),
+                  audit.initial()[m] > 0 ? remeshVolumeChange[m] / audit.initial()[m] : 0.0);
     const double other = total - split.meshing - split.assembly - split.linearSolve - split.output;
     std::printf(
         "  wall time %.3f s: meshing %.3f, assembly %.3f, linear solve %.3f, output %.3f, "
