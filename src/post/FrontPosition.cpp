@@ -17,8 +17,7 @@ double frontPosition(const Nodes& nodes, int material, const Vector& origin,
   return front;
 }
 
-namespace {
-int materialIndex(const Dictionary& dict, const FunctionContext& context) {
+int functionMaterial(const Dictionary& dict, const FunctionContext& context) {
   const std::string name = dict.get<std::string>("material");
   for (std::size_t m = 0; m < context.materialNames.size(); ++m)
     if (context.materialNames[m] == name) return int(m);
@@ -26,11 +25,10 @@ int materialIndex(const Dictionary& dict, const FunctionContext& context) {
   for (const auto& n : context.materialNames) known += (known.empty() ? "" : ", ") + n;
   dict.error("material", "unknown material '" + name + "'; the phases are: " + known);
 }
-}  // namespace
 
 FrontPosition::FrontPosition(const std::string& name, const Dictionary& dict,
                              const FunctionContext& context)
-    : material_(materialIndex(dict, context)),
+    : material_(functionMaterial(dict, context)),
       origin_(dict.getOrDefault<Vector>("origin", Vector::Zero())),
       direction_(dict.getOrDefault<Vector>("direction", Vector(1, 0))),
       file_(postProcessingFile(context.caseDir, name, context.startTimeName, "front.dat"),

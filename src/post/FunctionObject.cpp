@@ -1,5 +1,6 @@
 #include "post/FunctionObject.hpp"
 
+#include "post/CentreOfMass.hpp"
 #include "post/FrontPosition.hpp"
 
 namespace pfem {
@@ -8,12 +9,14 @@ std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Dictionar
                                                                  const FunctionContext& context) {
   std::vector<std::unique_ptr<FunctionObject>> result;
   if (!functions) return result;
-  const std::vector<std::string> types{"frontPosition"};
+  const std::vector<std::string> types{"frontPosition", "centreOfMass"};
   for (const std::string& name : functions->keys()) {
     const Dictionary& dict = functions->subDict(name);
     const std::string type = dict.get<std::string>("type");
     if (type == "frontPosition") {
       result.push_back(std::make_unique<FrontPosition>(name, dict, context));
+    } else if (type == "centreOfMass") {
+      result.push_back(std::make_unique<CentreOfMass>(name, dict, context));
     } else {
       std::string known;
       for (const auto& t : types) known += (known.empty() ? "" : ", ") + t;

@@ -33,6 +33,10 @@ class FunctionObject {
   virtual std::string progress() const { return ""; }
 };
 
+// The index of the function's `material` among the case's phases; InputError listing the
+// phases when it is unknown.
+int functionMaterial(const Dictionary& dict, const FunctionContext& context);
+
 // Builds every function of a `functions` dictionary (nullptr: none). InputError for an
 // unknown type (listing the known ones) or a bad entry.
 std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Dictionary* functions,

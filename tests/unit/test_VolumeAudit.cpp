@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 
 #include "post/VolumeAudit.hpp"
@@ -42,4 +43,22 @@ TEST(VolumeAudit, DriftIsRelativeToV0AndWrittenAsColumns) {
   EXPECT_DOUBLE_EQ(t, 0.1);
   EXPECT_NEAR(d, 0.01, 1e-9);
   std::filesystem::remove_all(file.parent_path());
+}
+
+#include "post/CentreOfMass.hpp"
+
+TEST(CentreOfMass, IsTheAreaWeightedCentroidOfTheMaterial) {
+  Nodes n;
+  n.materialNames = {"water"};
+  // A 2 x 1 rectangle on a wall: centroid (1, 0.5) whatever the triangles' shapes.
+  n.add(Vector(0, 0), Vector::Zero(), 1, 0, -1, 0, NodeFlag::wall);
+  n.add(Vector(2, 0), Vector::Zero(), 1, 1, -1, 0, NodeFlag::wall);
+  n.add(Vector(2, 1), Vector::Zero(), 1, 2, 0, -1, 0);
+  n.add(Vector(0, 1), Vector::Zero(), 1, 3, 0, -1, 0);
+  n.add(Vector(0.5, 1), Vector::Zero(), 1, 4, 0, -1, 0);
+  const std::vector<Triangle> t{{0, 1, 4}, {1, 2, 4}, {0, 4, 3}};
+  const Vector c = centreOfMass(n, t, 0);
+  EXPECT_NEAR(c.x(), 1.0, 1e-14);
+  EXPECT_NEAR(c.y(), 0.5, 1e-14);
+  EXPECT_TRUE(std::isnan(centreOfMass(n, {}, 0).x()));
 }
