@@ -231,14 +231,14 @@ ax.axhline(3.0, color="0.4", lw=0.8, ls=":", label="target at a/16: 3%")
 # machine: wall time only, its front error was not measured here.
 for seconds, name in ((2.3, "a/8"), (17.0, "a/16")):
     ax.axvline(seconds, color="0.6", lw=0.8, ls="--")
-    ax.text(seconds, 0.98, f" reference code {name}: {seconds:g} s", rotation=90,
-            va="top", ha="right", fontsize=8, color="0.4", transform=ax.get_xaxis_transform())
+    ax.text(seconds, 0.25, f"reference code {name}: {seconds:g} s ", rotation=90,
+            va="bottom", ha="right", fontsize=8, color="0.4", transform=ax.get_xaxis_transform())
 ax.set_xlabel("wall time of the whole solver process to t = 0.2 s [s]")
 ax.set_ylabel("front error (relative RMS of Z = x/a) [%]")
 ax.set_title("damBreak against Martin & Moyce (1952): error against wall time")
 ax.set_ylim(bottom=0)
 ax.grid(True, which="both", lw=0.4, alpha=0.6)
-ax.legend(loc="upper right", fontsize=9)
+ax.legend(loc="center left", fontsize=9)
 fig.tight_layout()
 fig.savefig(sys.argv[2], dpi=110)
 EOF
