@@ -20,7 +20,7 @@ usage() {
   cat <<EOF
 Usage: benchmarks/damBreak/run.sh [-fine] [-keep] [-help]
 
-  -fine   also run a/64 (several minutes on a 2-core machine)
+  -fine   also run a/64 (8192 particles, 4 times a/32's, and more steps: much longer)
   -keep   keep the temporary case folders (their path is printed)
   -help   print this and exit
 

@@ -13,8 +13,10 @@ SpacingReport mergeCloseParticles(CaseState& state, double minDistance) {
   Nodes& n = state.nodes;
   double hMax = 0;
   for (double h : n.h) hMax = std::max(hMax, h);
+  // Cells of about one spacing: a grid as fine as the (short) reach would cost more to
+  // build than the queries it saves.
   PointGrid grid;
-  grid.build(n.x, minDistance * hMax);
+  grid.build(n.x, hMax);
   std::vector<bool> keep(n.size(), true);
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (n.isWall(i) || !keep[i]) continue;

@@ -122,9 +122,10 @@ int main(int argc, char** argv) {
     long steps = 0, remeshes = 0, iterations = 0, retries = 0;
     std::size_t removed = 0, wallCorrections = 0, merged = 0, inserted = 0;
     bool remeshNow = true;  // the start folder's mesh may come from another alpha
+    std::string nextRemeshReason = "start";
     bool connectivityChanged = true;
     while (state.time < control.endTime * (1 - 1e-12)) {
-      std::string remeshReason = remeshNow ? (steps == 0 ? "start" : remeshCriterion.reason()) : "";
+      const std::string remeshReason = remeshNow ? nextRemeshReason : "";
       if (remeshNow) {
         Stopwatch clock;
         const std::vector<double> before = materialAreas(state.nodes, state.triangles);
@@ -190,10 +191,12 @@ int main(int argc, char** argv) {
         if (!p.empty()) functionProgress += "  " + p;
       }
       remeshNow = remeshCriterion.needsRemesh(state.nodes, state.triangles);
+      nextRemeshReason = remeshCriterion.reason();
       const bool written = writes.stepEnded(state.time, state.timeIndex) ||
                            state.time >= control.endTime * (1 - 1e-12);
       if (written) {
         writeNow(split);
+        if (!remeshNow) nextRemeshReason = "write";
         remeshNow = true;  // a restart from this folder then continues exactly like this run
       }
 
