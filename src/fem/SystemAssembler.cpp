@@ -108,6 +108,32 @@ void SystemAssembler::buildPattern(const DofNumbering& dofs,
   }
 }
 
+namespace {
+// What both assemble() and residual() need of element `t`: its geometry on `positions`
+// (the divergence on the midpoint configuration when parameters.startPositions is given),
+// its coefficients and its old velocities. False when the element is inverted or degenerate.
+bool prepareElement(const Triangle& t, const std::vector<Vector>& positions,
+                    const std::vector<Vector>& oldVelocity, double density, double viscosity,
+                    const AssemblyParameters& parameters, ElementGeometry& geometry,
+                    ElementCoefficients& coefficients, ElementVelocities& uOld) {
+  ElementPositions x;
+  for (int a = 0; a < nodesPerElement; ++a) {
+    x[a] = positions[t[a]];
+    uOld[a] = oldVelocity[t[a]];
+  }
+  if (!computeGeometry(x, geometry)) return false;
+  if (parameters.startPositions) {
+    for (int a = 0; a < nodesPerElement; ++a) x[a] = (*parameters.startPositions)[t[a]];
+    setMidpointDivergence(x, geometry);
+  }
+  coefficients.density = density;
+  coefficients.viscosity = viscosity;
+  coefficients.tau = stabilizationTau(parameters.tauFactor, density, viscosity, parameters.dt,
+                                      elementSize(geometry));
+  return true;
+}
+}  // namespace
+
 long SystemAssembler::assemble(const std::vector<Vector>& positions,
                                const std::vector<Vector>& oldVelocity,
                                std::span<const double> elementDensity,
@@ -126,24 +152,11 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
   coefficients.inertiaInStabilization = parameters.inertiaInStabilization;
   ElementMatrix K;
   ElementVector f;
-  ElementPositions x, xStart;
   ElementVelocities uOld;
   for (std::size_t e = 0; e < elements_.size(); ++e) {
-    const Triangle& t = elements_[e];
-    for (int a = 0; a < nodesPerElement; ++a) {
-      x[a] = positions[t[a]];
-      uOld[a] = oldVelocity[t[a]];
-    }
-    if (!computeGeometry(x, geometry)) return static_cast<long>(e);
-    if (parameters.startPositions) {
-      for (int a = 0; a < nodesPerElement; ++a) xStart[a] = (*parameters.startPositions)[t[a]];
-      setMidpointDivergence(xStart, geometry);
-    }
-    coefficients.density = elementDensity[e];
-    coefficients.viscosity = elementViscosity[e];
-    coefficients.tau =
-        stabilizationTau(parameters.tauFactor, coefficients.density, coefficients.viscosity,
-                         parameters.dt, elementSize(geometry));
+    if (!prepareElement(elements_[e], positions, oldVelocity, elementDensity[e],
+                        elementViscosity[e], parameters, geometry, coefficients, uOld))
+      return static_cast<long>(e);
     computeElementSystem(geometry, coefficients, parameters.bodyForce, uOld, K, f);
 
     const int* slot = slots_[e].data();
@@ -178,24 +191,11 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
   coefficients.dt = parameters.dt;
   coefficients.inertiaInStabilization = parameters.inertiaInStabilization;
   ElementVector local, elementResidual;
-  ElementPositions x, xStart;
   ElementVelocities uOld;
   for (std::size_t e = 0; e < elements_.size(); ++e) {
-    const Triangle& t = elements_[e];
-    for (int a = 0; a < nodesPerElement; ++a) {
-      x[a] = positions[t[a]];
-      uOld[a] = oldVelocity[t[a]];
-    }
-    if (!computeGeometry(x, geometry)) return static_cast<long>(e);
-    if (parameters.startPositions) {
-      for (int a = 0; a < nodesPerElement; ++a) xStart[a] = (*parameters.startPositions)[t[a]];
-      setMidpointDivergence(xStart, geometry);
-    }
-    coefficients.density = elementDensity[e];
-    coefficients.viscosity = elementViscosity[e];
-    coefficients.tau =
-        stabilizationTau(parameters.tauFactor, coefficients.density, coefficients.viscosity,
-                         parameters.dt, elementSize(geometry));
+    if (!prepareElement(elements_[e], positions, oldVelocity, elementDensity[e],
+                        elementViscosity[e], parameters, geometry, coefficients, uOld))
+      return static_cast<long>(e);
     const int* row = rows_[e].data();
     for (int k = 0; k < dofsPerElement; ++k) local[k] = values_[row[k]];
     computeElementResidual(geometry, coefficients, parameters.bodyForce, uOld, local,
