@@ -19,6 +19,31 @@ std::size_t Nodes::add(const Vector& position, const Vector& velocity, double sp
   return x.size() - 1;
 }
 
+void Nodes::reserve(std::size_t n) {
+  x.reserve(n);
+  u.reserve(n);
+  p.reserve(n);
+  h.reserve(n);
+  id.reserve(n);
+  material.reserve(n);
+  patch.reserve(n);
+  flags.reserve(n);
+  if (!elasticStress.empty()) elasticStress.reserve(n);
+}
+
+void Nodes::resize(std::size_t n, bool withElasticStress) {
+  x.resize(n);
+  u.resize(n);
+  p.resize(n);
+  h.resize(n);
+  id.resize(n);
+  material.resize(n);
+  patch.resize(n);
+  flags.resize(n);
+  if (withElasticStress) elasticStress.resize(n);
+  else elasticStress.clear();
+}
+
 namespace {
 template <class T>
 void compactArray(std::vector<T>& a, const std::vector<bool>& keep) {

@@ -41,6 +41,11 @@ struct Nodes {
   std::size_t add(const Vector& position, const Vector& velocity, double spacing,
                   std::int64_t nodeId, int materialIndex, int patchIndex, std::uint8_t nodeFlags);
 
+  // Capacity for n nodes in every array (elasticStress only when it is in use).
+  void reserve(std::size_t n);
+  // n nodes in every array; elasticStress too when withElasticStress (else it is emptied).
+  void resize(std::size_t n, bool withElasticStress);
+
   // Keeps the nodes whose keep[i] is true, in order (all arrays, history included).
   void compact(const std::vector<bool>& keep);
 

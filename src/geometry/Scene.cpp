@@ -279,14 +279,7 @@ PlacedNodes placeNodes(const Scene& scene, const std::vector<std::string>& mater
   }
 
   const std::size_t total = wallNodeBound + particleCount;
-  nodes.x.reserve(total);
-  nodes.u.reserve(total);
-  nodes.p.reserve(total);
-  nodes.h.reserve(total);
-  nodes.id.reserve(total);
-  nodes.material.reserve(total);
-  nodes.patch.reserve(total);
-  nodes.flags.reserve(total);
+  nodes.reserve(total);
 
   WallNodeIndex wallNodeIndex(smallestWallSpacing);
   placed.wallNodesPerPatch.assign(scene.walls.size(), 0);

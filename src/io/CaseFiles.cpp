@@ -298,15 +298,7 @@ CaseState fromGrid(const fs::path& file, vtkUnstructuredGrid* grid) {
     stress = typedArray<double>(file, pointData, "point", "elasticStress", 3, n, "Float64");
 
   const auto count = static_cast<std::size_t>(n);
-  nodes.x.resize(count);
-  nodes.u.resize(count);
-  nodes.p.resize(count);
-  nodes.h.resize(count);
-  nodes.id.resize(count);
-  nodes.material.resize(count);
-  nodes.patch.resize(count);
-  nodes.flags.resize(count);
-  if (stress) nodes.elasticStress.resize(count);
+  nodes.resize(count, stress != nullptr);
   for (vtkIdType i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     double position[3];
