@@ -29,16 +29,14 @@ std::vector<std::string> columnsFor(const std::vector<std::string>& names) {
 }
 }  // namespace
 
-VolumeAudit::VolumeAudit(DataFile file, std::vector<std::string> materialNames,
-                         std::vector<double> initial)
-    : file_(std::move(file)),
+VolumeAudit::VolumeAudit(const std::filesystem::path& file,
+                         std::vector<std::string> materialNames, std::vector<double> initial)
+    : file_(file, columnsFor(materialNames),
+            {"Volume (area per unit depth, m^2) of each material and its drift (V - V0)/V0"}),
       names_(std::move(materialNames)),
       initial_(std::move(initial)),
       maxPerMaterial_(names_.size(), 0.0),
-      finalPerMaterial_(names_.size(), 0.0) {
-  file_ = DataFile(file_.path(), columnsFor(names_),
-                   {"Volume (area per unit depth, m^2) of each material and its drift (V - V0)/V0"});
-}
+      finalPerMaterial_(names_.size(), 0.0) {}
 
 void VolumeAudit::record(double time, const std::vector<double>& areas) {
   std::vector<double> row{time};

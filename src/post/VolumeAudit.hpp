@@ -2,6 +2,7 @@
 // The volume (area, in 2D) of each material as the mesh sees it (DESIGN.md section 5,
 // step 5). PFEM gains or loses volume through the alpha shape and the free-surface
 // pressure condition; the drift |V - V0| / V0 is a first-class output.
+#include <filesystem>
 #include <vector>
 
 #include "core/CaseState.hpp"
@@ -15,8 +16,10 @@ std::vector<double> materialAreas(const Nodes& nodes, const std::vector<Triangle
 
 class VolumeAudit {
  public:
-  // initial: V0 per material (from the case's first time, kept across restarts).
-  VolumeAudit(DataFile file, std::vector<std::string> materialNames, std::vector<double> initial);
+  // Writes `file` (postProcessing/volume/<startTime>/volume.dat). initial: V0 per material
+  // (from the case's first time, kept across restarts).
+  VolumeAudit(const std::filesystem::path& file, std::vector<std::string> materialNames,
+              std::vector<double> initial);
 
   void record(double time, const std::vector<double>& areas);
   void flush() const { file_.flush(); }

@@ -27,7 +27,7 @@ TEST(VolumeAudit, AreaIsSharedByTheParticlesOfEachMaterial) {
 TEST(VolumeAudit, DriftIsRelativeToV0AndWrittenAsColumns) {
   const auto file = std::filesystem::temp_directory_path() / "pfemVolumeAuditTest" / "volume.dat";
   std::filesystem::remove_all(file.parent_path());
-  VolumeAudit audit(DataFile(file, {}), {"water"}, {2.0});
+  VolumeAudit audit(file, {"water"}, {2.0});
   audit.record(0.1, {2.02});
   audit.record(0.2, {1.99});
   EXPECT_NEAR(audit.maxDrift(0), 0.01, 1e-14);

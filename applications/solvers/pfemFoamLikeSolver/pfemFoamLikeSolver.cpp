@@ -96,9 +96,8 @@ int main(int argc, char** argv) {
     WriteSchedule writes(control, state.time, state.timeIndex);
     TimeStepControl timeStep(control, controls.timeStepping,
                              state.solverState.count("deltaT") ? state.solverState["deltaT"] : 0);
-    VolumeAudit audit(
-        DataFile(postProcessingFile(caseDir, "volume", startName, "volume.dat"), {}),
-        state.nodes.materialNames, initialVolumes(state));
+    VolumeAudit audit(postProcessingFile(caseDir, "volume", startName, "volume.dat"),
+                      state.nodes.materialNames, initialVolumes(state));
     auto functions = makeFunctionObjects(control.functions, context);
 
     auto writeNow = [&](TimeSplit& split) {
