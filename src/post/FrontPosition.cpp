@@ -6,12 +6,44 @@
 
 namespace pfem {
 
+namespace {
+int findRoot(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+}  // namespace
+
+std::vector<char> mainBody(const Nodes& nodes, const std::vector<Triangle>& triangles,
+                           int material) {
+  const int count = static_cast<int>(nodes.size());
+  auto ofMaterial = [&](int n) { return !nodes.isWall(n) && nodes.material[n] == material; };
+  std::vector<int> parent(count);
+  for (int i = 0; i < count; ++i) parent[i] = i;
+  std::vector<char> meshed(count, 0);
+  for (const Triangle& t : triangles)
+    for (int a = 0; a < 3; ++a) {  // the edges of a triangle
+      const int n = t[a], m = t[(a + 1) % 3];
+      if (ofMaterial(n)) meshed[n] = 1;
+      if (ofMaterial(n) && ofMaterial(m)) parent[findRoot(parent, n)] = findRoot(parent, m);
+    }
+  std::vector<int> size(count, 0);
+  int largest = -1;
+  for (int i = 0; i < count; ++i)
+    if (meshed[i] && ++size[findRoot(parent, i)] > (largest < 0 ? 0 : size[largest]))
+      largest = findRoot(parent, i);
+  std::vector<char> body(count, 0);
+  if (largest >= 0)
+    for (int i = 0; i < count; ++i) body[i] = meshed[i] && findRoot(parent, i) == largest;
+  return body;
+}
+
 double frontPosition(const Nodes& nodes, int material, const Vector& origin,
-                     const Vector& direction, const Vector& regionMin, const Vector& regionMax) {
+                     const Vector& direction, const std::vector<char>& counted,
+                     const Vector& regionMin, const Vector& regionMax) {
   double front = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < nodes.size(); ++i)
     if (nodes.material[i] == material && !(nodes.flags[i] & NodeFlag::isolated) &&
-        (nodes.x[i].array() >= regionMin.array()).all() &&
+        (counted.empty() || counted[i]) && (nodes.x[i].array() >= regionMin.array()).all() &&
         (nodes.x[i].array() <= regionMax.array()).all())
       front = std::max(front, (nodes.x[i] - origin).dot(direction));
   return front;
@@ -34,8 +66,16 @@ FrontPosition::FrontPosition(const std::string& name, const Dictionary& dict,
       file_(postProcessingFile(context.caseDir, name, context.startTimeName, "front.dat"),
             {"time", "front"},
             {"Front position of '" + dict.get<std::string>("material") +
-             "': max over meshed particles of (x - origin).direction [m]"}) {
-  dict.checkKeys({"type", "material", "origin", "direction", "region"});
+             "': max over the particles of its " +
+             (dict.getOrDefault<std::string>("particles", "mainBody") == "meshed"
+                  ? std::string("mesh")
+                  : std::string("main body")) +
+             " of (x - origin).direction [m]"}) {
+  dict.checkKeys({"type", "material", "origin", "direction", "region", "particles"});
+  const std::string particles = dict.getOrDefault<std::string>("particles", "mainBody");
+  if (particles != "mainBody" && particles != "meshed")
+    dict.error("particles", "expected mainBody or meshed, found '" + particles + "'");
+  mainBodyOnly_ = particles == "mainBody";
   if (!(direction_.norm() > 0)) dict.error("direction", "expected a non-zero vector");
   direction_.normalize();
   if (const Dictionary* region = dict.findDict("region")) {
@@ -48,7 +88,10 @@ FrontPosition::FrontPosition(const std::string& name, const Dictionary& dict,
 }
 
 void FrontPosition::execute(const CaseState& state) {
-  last_ = frontPosition(state.nodes, material_, origin_, direction_, regionMin_, regionMax_);
+  const std::vector<char> counted =
+      mainBodyOnly_ ? mainBody(state.nodes, state.triangles, material_) : std::vector<char>{};
+  last_ =
+      frontPosition(state.nodes, material_, origin_, direction_, counted, regionMin_, regionMax_);
   file_.append({state.time, last_});
 }
 
