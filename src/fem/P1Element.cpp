@@ -143,8 +143,9 @@ void computeElementSystem(const ElementGeometry& g, const ElementCoefficients& c
     }
     for (int i = 0; i < dim; ++i)
       f(localDof(b, i)) = mass * oldVelocity[b][i] + force * bodyForce[i];
+    // -∫ N_b (div u - s_e): the dilation s_e goes to the right-hand side as coupling s_e.
     f(localDof(b, pressureComponent)) =
-        laplace * c.density * gb.dot(bodyForce) + inertia * gb.dot(oldSum);
+        laplace * c.density * gb.dot(bodyForce) + inertia * gb.dot(oldSum) + coupling * c.dilation;
   }
 }
 
@@ -183,7 +184,8 @@ void computeElementResidual(const ElementGeometry& g, const ElementCoefficients&
     // Continuity: f_p - K y = -(coupling div u + laplace ∇N_a·(∇p - rho b) + inertia ∇N_a·(Σu -
     // Σu^n)).
     r(localDof(a, pressureComponent)) =
-        -(divergenceRow + ga.dot(stabilization) + inertia * ga.dot(sum - oldSum));
+        coupling * c.dilation -
+        (divergenceRow + ga.dot(stabilization) + inertia * ga.dot(sum - oldSum));
   }
 }
 

@@ -74,6 +74,9 @@ struct ElementCoefficients {
   double dt = 0.0;
   double tau = 0.0;  // PSPG parameter of this element
   bool inertiaInStabilization = true;
+  // s_e: the divergence the continuity rows ask for, div u = s_e instead of 0 (the volume
+  // correction, solve/VolumeCorrection.hpp); 0 for the plain incompressible constraint.
+  double dilation = 0.0;
 };
 
 // The parts of the element system, each added (+=) into K and f; they are separate so that

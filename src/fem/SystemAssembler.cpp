@@ -112,7 +112,7 @@ namespace {
 // What both assemble() and residual() need of element `t`: its geometry on `positions`
 // (the divergence on the midpoint configuration when parameters.startPositions is given),
 // its coefficients and its old velocities. False when the element is inverted or degenerate.
-bool prepareElement(const Triangle& t, const std::vector<Vector>& positions,
+bool prepareElement(std::size_t e, const Triangle& t, const std::vector<Vector>& positions,
                     const std::vector<Vector>& oldVelocity, double density, double viscosity,
                     const AssemblyParameters& parameters, ElementGeometry& geometry,
                     ElementCoefficients& coefficients, ElementVelocities& uOld) {
@@ -126,6 +126,7 @@ bool prepareElement(const Triangle& t, const std::vector<Vector>& positions,
     for (int a = 0; a < nodesPerElement; ++a) x[a] = (*parameters.startPositions)[t[a]];
     setMidpointDivergence(x, geometry);
   }
+  coefficients.dilation = parameters.elementDilation.empty() ? 0.0 : parameters.elementDilation[e];
   coefficients.density = density;
   coefficients.viscosity = viscosity;
   coefficients.tau = stabilizationTau(parameters.tauFactor, density, viscosity, parameters.dt,
@@ -139,8 +140,11 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
                                std::span<const double> elementDensity,
                                std::span<const double> elementViscosity,
                                const AssemblyParameters& parameters) {
-  if (elementDensity.size() != elements_.size() || elementViscosity.size() != elements_.size())
-    throw std::logic_error("SystemAssembler::assemble: one density and viscosity per element");
+  if (elementDensity.size() != elements_.size() || elementViscosity.size() != elements_.size() ||
+      !(parameters.elementDilation.empty() ||
+        parameters.elementDilation.size() == elements_.size()))
+    throw std::logic_error(
+        "SystemAssembler::assemble: one density, viscosity (and dilation) per element");
   double* values = matrix_.valuePtr();
   std::fill_n(values, matrix_.nonZeros() + 1, 0.0);
   rhs_.setZero();
@@ -154,7 +158,7 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
   ElementVector f;
   ElementVelocities uOld;
   for (std::size_t e = 0; e < elements_.size(); ++e) {
-    if (!prepareElement(elements_[e], positions, oldVelocity, elementDensity[e],
+    if (!prepareElement(e, elements_[e], positions, oldVelocity, elementDensity[e],
                         elementViscosity[e], parameters, geometry, coefficients, uOld))
       return static_cast<long>(e);
     computeElementSystem(geometry, coefficients, parameters.bodyForce, uOld, K, f);
@@ -178,7 +182,9 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
                                Eigen::VectorXd& r) {
   const Eigen::Index size = rhs_.size() - 1;
   if (y.size() != size || elementDensity.size() != elements_.size() ||
-      elementViscosity.size() != elements_.size())
+      elementViscosity.size() != elements_.size() ||
+      !(parameters.elementDilation.empty() ||
+        parameters.elementDilation.size() == elements_.size()))
     throw std::logic_error("SystemAssembler::residual: sizes do not match the pattern");
   values_.resize(size + 1);
   values_.head(size) = y;
@@ -193,7 +199,7 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
   ElementVector local, elementResidual;
   ElementVelocities uOld;
   for (std::size_t e = 0; e < elements_.size(); ++e) {
-    if (!prepareElement(elements_[e], positions, oldVelocity, elementDensity[e],
+    if (!prepareElement(e, elements_[e], positions, oldVelocity, elementDensity[e],
                         elementViscosity[e], parameters, geometry, coefficients, uOld))
       return static_cast<long>(e);
     const int* row = rows_[e].data();

@@ -24,6 +24,8 @@ struct AssemblyParameters {
   // x^n of all nodes: when given, the continuity rows take their divergence on the
   // midpoint configuration (setMidpointDivergence), which conserves each element's area.
   const std::vector<Vector>* startPositions = nullptr;
+  // s_e of each element (ElementCoefficients::dilation); empty: 0 everywhere.
+  std::span<const double> elementDilation = {};
 };
 
 class SystemAssembler {

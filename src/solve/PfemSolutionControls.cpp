@@ -13,8 +13,8 @@ double positive(const Dictionary& d, const std::string& key, double fallback) {
 }  // namespace
 
 PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
-  dict.checkKeys({"FoamFile", "remeshing", "timeStepping", "walls", "domain", "nonlinear",
-                  "linear", "stabilization", "continuity"});
+  dict.checkKeys({"FoamFile", "remeshing", "timeStepping", "walls", "domain", "nonlinear", "linear",
+                  "stabilization", "continuity", "volumeCorrection"});
   PfemSolutionControls c;
   if (const Dictionary* r = dict.findDict("remeshing")) {
     r->checkKeys({"alpha", "qualityDrop", "minQuality", "contactDistance",
@@ -42,15 +42,15 @@ PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
       r->error("minParticleDistance", "expected a fraction of h in [0, 1)");
     m.maxEdgeLength = r->getOrDefault<double>("maxEdgeLength", m.maxEdgeLength);
     if (!(m.maxEdgeLength == 0 || m.maxEdgeLength > 2 * m.minParticleDistance + 1))
-      r->error("maxEdgeLength", "expected 0 (off) or a length (times h) above "
-                                "1 + 2 minParticleDistance, so that halves are not merged again");
+      r->error("maxEdgeLength",
+               "expected 0 (off) or a length (times h) above "
+               "1 + 2 minParticleDistance, so that halves are not merged again");
   }
   if (const Dictionary* t = dict.findDict("timeStepping")) {
     t->checkKeys({"minDeltaT", "maxIncrease"});
     c.timeStepping.minDeltaT = positive(*t, "minDeltaT", c.timeStepping.minDeltaT);
     c.timeStepping.maxIncrease = t->getOrDefault<double>("maxIncrease", 1.2);
-    if (!(c.timeStepping.maxIncrease >= 1))
-      t->error("maxIncrease", "expected a factor >= 1");
+    if (!(c.timeStepping.maxIncrease >= 1)) t->error("maxIncrease", "expected a factor >= 1");
   }
   if (const Dictionary* w = dict.findDict("walls")) {
     w->checkKeys({"clearance"});
@@ -64,6 +64,16 @@ PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
     if (!(box.max.array() > box.min.array()).all())
       d->error("max", "expected max above min in every direction");
     c.domain = box;
+  }
+  if (const Dictionary* v = dict.findDict("volumeCorrection")) {
+    v->checkKeys({"active", "relaxationSteps"});
+    c.volumeCorrection.active = v->getOrDefault<bool>("active", c.volumeCorrection.active);
+    c.volumeCorrection.relaxationSteps =
+        v->getOrDefault<double>("relaxationSteps", c.volumeCorrection.relaxationSteps);
+    // Below one step the controller asks for more than the error and overshoots.
+    if (!(c.volumeCorrection.relaxationSteps >= 1))
+      v->error("relaxationSteps", "expected a number of steps >= 1, found " +
+                                      std::to_string(c.volumeCorrection.relaxationSteps));
   }
   return c;
 }

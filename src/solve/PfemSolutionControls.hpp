@@ -19,6 +19,7 @@
 //   walls { clearance 0.05; }  // a particle never ends a step closer than clearance h to a wall
 //   domain { min (-1 -1); max (2 2); } // particles leaving it are removed (default: the
 //                                      // walls' bounding box grown by a quarter of its size)
+//   volumeCorrection { active yes; relaxationSteps 3; }  // see solve/VolumeCorrection.hpp
 #include <optional>
 
 #include "core/Vector.hpp"
@@ -49,11 +50,17 @@ struct DomainBox {
   }
 };
 
+struct VolumeCorrectionControls {
+  bool active = true;
+  double relaxationSteps = 3;  // the volume error decays over this many (Courant) steps
+};
+
 struct PfemSolutionControls {
   RemeshingControls remeshing;
   TimeStepControls timeStepping;
   double wallClearance = 0.05;
   std::optional<DomainBox> domain;
+  VolumeCorrectionControls volumeCorrection;
 
   // Also checks the top-level keys of pfemSolution (those of StepSettings included).
   static PfemSolutionControls read(const Dictionary& pfemSolution);

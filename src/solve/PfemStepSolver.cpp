@@ -51,7 +51,8 @@ struct PfemStepSolver::Impl {
   fem::SystemAssembler assembler;
   bool needsAnalysis = true;
   std::vector<double> elementDensity, elementViscosity;
-  std::vector<int> lawOfMaterial;  // Nodes::material index -> law index
+  std::vector<double> dilationRates, elementDilation;  // per material; per element (or empty)
+  std::vector<int> lawOfMaterial;                      // Nodes::material index -> law index
 
   // The last converged step on this connectivity, per node, for extrapolating the initial
   // guess: what this solver wrote (u^n, p^n), its change over that step, and the step's dt
@@ -122,6 +123,26 @@ struct PfemStepSolver::Impl {
                                " has wall nodes only");
       elementDensity[e] = rho / particles;
       elementViscosity[e] = eta / particles;
+    }
+  }
+
+  // s_e: the mean of the rates of the element's particles' materials; empty when all are 0.
+  void computeElementDilation(const Nodes& nodes, const std::vector<Triangle>& triangles) {
+    elementDilation.clear();
+    if (std::all_of(dilationRates.begin(), dilationRates.end(), [](double r) { return r == 0; }))
+      return;
+    elementDilation.resize(triangles.size());
+    for (std::size_t e = 0; e < triangles.size(); ++e) {
+      double sum = 0.0;
+      int particles = 0;
+      for (int n : triangles[e]) {
+        if (nodes.isWall(n)) continue;
+        const int material = nodes.material[n];
+        if (material >= 0 && material < static_cast<int>(dilationRates.size()))
+          sum += dilationRates[material];
+        ++particles;
+      }
+      elementDilation[e] = particles > 0 ? sum / particles : 0.0;
     }
   }
 
@@ -288,6 +309,10 @@ PfemStepSolver::~PfemStepSolver() = default;
 
 const StepSettings& PfemStepSolver::settings() const { return impl_->settings; }
 
+void PfemStepSolver::setDilationRates(const std::vector<double>& ratePerMaterial) {
+  impl_->dilationRates = ratePerMaterial;
+}
+
 StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& triangles, double dt,
                                  const Vector& bodyForce, bool connectivityChanged) {
   const Clock::time_point start = Clock::now();
@@ -326,9 +351,13 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
   const bool extrapolated = m.extrapolate(nodes, dt);
   m.computeScale(nodes, dt, bodyForce);
 
-  const fem::AssemblyParameters parameters{
-      dt, bodyForce, m.settings.tauFactor, m.settings.includeInertia,
-      m.settings.midpointDivergence ? &nodes.x : nullptr};
+  m.computeElementDilation(nodes, triangles);
+  const fem::AssemblyParameters parameters{dt,
+                                           bodyForce,
+                                           m.settings.tauFactor,
+                                           m.settings.includeInertia,
+                                           m.settings.midpointDivergence ? &nodes.x : nullptr,
+                                           m.elementDilation};
   const FixedPointIteration::Map map = [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) {
     return m.evaluate(nodes, dt, parameters, y, g);
   };

@@ -57,6 +57,11 @@ class PfemStepSolver {
   StepReport solve(Nodes& nodes, const std::vector<Triangle>& triangles, double dt,
                    const Vector& bodyForce, bool connectivityChanged);
 
+  // The divergence that the continuity equation of each material asks for at the next
+  // solve() calls (VolumeCorrection), indexed like Nodes::materialNames; an element takes
+  // the mean over its particles. Empty (the default) or all zero: div u = 0.
+  void setDilationRates(const std::vector<double>& ratePerMaterial);
+
   const StepSettings& settings() const;
 
  private:

@@ -279,13 +279,51 @@ TEST(ElementKernels, MatrixFreeResidualEqualsRhsMinusMatrixTimesValues) {
   ElementVector y;
   y << 0.3, -1.2, 5.0, 0.7, 0.4, -2.0, -0.9, 1.1, 3.5;
   for (bool inertia : {false, true}) {
-    const ElementCoefficients c = coefficients(inertia);
+    ElementCoefficients c = coefficients(inertia);
+    c.dilation = 0.37;  // the volume correction's term goes through both
     ElementMatrix K;
     ElementVector f, r;
     computeElementSystem(g, c, bodyForce, oldVelocity, K, f);
     computeElementResidual(g, c, bodyForce, oldVelocity, y, r);
     const ElementVector expected = f - K * y;
     EXPECT_LT((r - expected).cwiseAbs().maxCoeff(), 1e-13 * expected.cwiseAbs().maxCoeff());
+  }
+}
+
+}  // namespace
+}  // namespace pfem::fem
+
+namespace pfem::fem {
+namespace {
+
+// The volume correction's dilation s turns the constraint into div u = s: a velocity field
+// with that divergence (u = s x / 2) satisfies the continuity rows exactly, and without
+// the dilation it leaves each row with ∫ N_a s = A s / 3.
+TEST(ElementKernels, DilationMakesTheContinuityRowsAskForThatDivergence) {
+  const ElementPositions x{Vector(0.21, 0.13), Vector(1.43, 0.31), Vector(0.52, 0.97)};
+  ElementGeometry g;
+  ASSERT_TRUE(computeGeometry(x, g));
+  const double s = 0.8;
+  ElementVelocities u;
+  ElementVector y;
+  for (int a = 0; a < nodesPerElement; ++a) {
+    u[a] = 0.5 * s * x[a];
+    y.segment<dim>(localDof(a, 0)) = u[a];
+    y(localDof(a, pressureComponent)) = 0.0;
+  }
+  for (bool inertia : {false, true}) {
+    ElementCoefficients c = coefficients(inertia);
+    ElementVector r;
+    c.dilation = s;
+    // No body force and u^n = u: the stabilization's residual vanishes, so the rows hold
+    // the divergence alone.
+    computeElementResidual(g, c, Vector::Zero(), u, y, r);
+    for (int a = 0; a < nodesPerElement; ++a)
+      EXPECT_NEAR(r(localDof(a, pressureComponent)), 0.0, 1e-14) << "node " << a;
+    c.dilation = 0.0;
+    computeElementResidual(g, c, Vector::Zero(), u, y, r);
+    for (int a = 0; a < nodesPerElement; ++a)
+      EXPECT_NEAR(r(localDof(a, pressureComponent)), g.measure * s / 3, 1e-14) << "node " << a;
   }
 }
 

@@ -10,10 +10,12 @@
 
 using pfem::test::CaseRunner;
 
-// Disabled while issue #3 is open: the front passes (3.1% after dT = 0.19 at a/16) but the
-// maximum volume drift is 5-10% (alpha-shape losses where the front thins, and an
-// O(dt^2) gain of the n+1 divergence in straining flow); the target stays 1%.
-TEST(DamBreak, DISABLED_FrontFollowsMartinMoyceAndVolumeIsKept) {
+// The front is that of the main body (spray that lands ahead is left out, see
+// post/FrontPosition.hpp) and the volume correction is on, as in the tutorial. Measured at
+// a/16: 1.85% after dT = 0.245, max drift 0.21%. The run is chaotic (spray, remeshing
+// events): small changes of the set-up move the front error by about 1.5% either way,
+// hence a tolerance at the issue's 4% rather than at the measured value.
+TEST(DamBreak, FrontFollowsMartinMoyceAndVolumeIsKept) {
   CaseRunner c("damBreak");
   ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
   const auto solver = c.run("pfemFoamLikeSolver");
@@ -21,8 +23,8 @@ TEST(DamBreak, DISABLED_FrontFollowsMartinMoyceAndVolumeIsKept) {
   const auto compare = c.run("compareFront", "-length 0.05715");
   ASSERT_EQ(compare.exitStatus, 0) << compare.output;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(compare.output, m,
-                                std::regex("after delay dT = ([0-9.]+): ([0-9.]+)%")))
+  ASSERT_TRUE(
+      std::regex_search(compare.output, m, std::regex("after delay dT = ([0-9.]+): ([0-9.]+)%")))
       << compare.output;
   const double delay = std::stod(m[1]), error = std::stod(m[2]) / 100;
   RecordProperty("frontError", std::to_string(error));

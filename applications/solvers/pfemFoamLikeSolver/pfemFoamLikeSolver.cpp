@@ -25,6 +25,7 @@
 #include "solve/PfemStepSolver.hpp"
 #include "solve/RunProtection.hpp"
 #include "solve/TimeStepControl.hpp"
+#include "solve/VolumeCorrection.hpp"
 
 namespace fs = std::filesystem;
 using namespace pfem;
@@ -99,6 +100,7 @@ int main(int argc, char** argv) {
     VolumeAudit audit(postProcessingFile(caseDir, "volume", startName, "volume.dat"),
                       state.nodes.materialNames, initialVolumes(state));
     auto functions = makeFunctionObjects(control.functions, context);
+    VolumeCorrection volumeCorrection(controls.volumeCorrection, audit.initial());
 
     auto writeNow = [&](TimeSplit& split) {
       Stopwatch clock;
@@ -123,37 +125,43 @@ int main(int argc, char** argv) {
     bool remeshNow = true;  // the start folder's mesh may come from another alpha
     std::string nextRemeshReason = "start";
     bool connectivityChanged = true;
-    while (state.time < control.endTime * (1 - 1e-12)) {
-      const std::string remeshReason = remeshNow ? nextRemeshReason : "";
-      if (remeshNow) {
-        Stopwatch clock;
-        const std::vector<double> before = materialAreas(state.nodes, state.triangles);
-        const SpacingReport spacing =
-            mergeCloseParticles(state, controls.remeshing.minParticleDistance);
-        merged += spacing.merged;
-        removed += spacing.removedAtWalls;
+    // Merge close particles, triangulate, add particles on long edges, triangulate again.
+    auto remesh = [&] {
+      Stopwatch clock;
+      const std::vector<double> before = materialAreas(state.nodes, state.triangles);
+      const SpacingReport spacing =
+          mergeCloseParticles(state, controls.remeshing.minParticleDistance);
+      merged += spacing.merged;
+      removed += spacing.removedAtWalls;
+      reorderNodes(state, spatialOrder(state.nodes.x));
+      mesher.mesh(state.nodes, state.triangles);
+      if (const std::size_t added =
+              insertParticlesOnLongEdges(state, controls.remeshing.maxEdgeLength)) {
+        inserted += added;
         reorderNodes(state, spatialOrder(state.nodes.x));
         mesher.mesh(state.nodes, state.triangles);
-        if (const std::size_t added =
-                insertParticlesOnLongEdges(state, controls.remeshing.maxEdgeLength)) {
-          inserted += added;
-          reorderNodes(state, spatialOrder(state.nodes.x));
-          mesher.mesh(state.nodes, state.triangles);
-        }
-        remeshCriterion.meshChanged(state.nodes, state.triangles);
-        // What remeshing itself adds or removes, apart from what the steps do.
-        if (steps > 0) {
-          const std::vector<double> after = materialAreas(state.nodes, state.triangles);
-          for (std::size_t m = 0; m < after.size(); ++m)
-            remeshVolumeChange[m] += after[m] - before[m];
-        }
-        split.meshing += clock.seconds();
-        connectivityChanged = true;
-        ++remeshes;
       }
+      remeshCriterion.meshChanged(state.nodes, state.triangles);
+      // What remeshing itself adds or removes, apart from what the steps do.
+      if (steps > 0) {
+        const std::vector<double> after = materialAreas(state.nodes, state.triangles);
+        for (std::size_t m = 0; m < after.size(); ++m)
+          remeshVolumeChange[m] += after[m] - before[m];
+      }
+      split.meshing += clock.seconds();
+      connectivityChanged = true;
+      ++remeshes;
+    };
+
+    while (state.time < control.endTime * (1 - 1e-12)) {
+      std::string remeshReason = remeshNow ? nextRemeshReason : "";
+      if (remeshNow) remesh();
       double dt = timeStep.propose(state.nodes, state.time, writes);
+      const double courantStep = timeStep.unclipped();
+      std::vector<double> startVolumes = materialAreas(state.nodes, state.triangles);
       StepReport report;
       for (;;) {
+        stepSolver.setDilationRates(volumeCorrection.dilationRates(startVolumes, courantStep));
         report = stepSolver.solve(state.nodes, state.triangles, dt, gravity, connectivityChanged);
         split.assembly += report.assemblySeconds;
         split.linearSolve += report.linearSolveSeconds;
@@ -164,16 +172,24 @@ int main(int argc, char** argv) {
                     state.time, dt, report.failure.c_str());
         if (!timeStep.halve()) {
           writeNow(split);
-          throw InputError("time step below minDeltaT " +
-                           std::to_string(timeStep.minDeltaT()) + " at t = " +
-                           timeName(state.time, 10) + "; the last good state is written in " +
+          throw InputError("time step below minDeltaT " + std::to_string(timeStep.minDeltaT()) +
+                           " at t = " + timeName(state.time, 10) +
+                           "; the last good state is written in " +
                            timeName(state.time, control.timePrecision) +
                            "/ (lower maxCo or check the material parameters)");
         }
         dt = timeStep.current();
         connectivityChanged = true;  // the failed attempt may have left a partial factorization
+        // A sliver that inverts at any dt is cured by a new triangulation, not by a shorter
+        // step: remesh once per step before halving further.
+        if (remeshReason.empty()) {
+          remeshReason = "failure";
+          remesh();
+          startVolumes = materialAreas(state.nodes, state.triangles);
+        }
       }
       connectivityChanged = false;
+      volumeCorrection.stepAccepted(dt);
       const double courant = courantNumber(state.nodes, dt);
       const MotionReport moved = motion.move(state, dt);
       removed += moved.removed;
@@ -200,8 +216,8 @@ int main(int argc, char** argv) {
       }
 
       const double elapsed = wall.seconds();
-      const double eta = elapsed * (control.endTime - state.time) /
-                         std::max(state.time - startTime, 1e-300);
+      const double eta =
+          elapsed * (control.endTime - state.time) / std::max(state.time - startTime, 1e-300);
       std::printf(
           "Time = %-10.6g step %-6ld dt %.3e  Co %.3f  iter %d  remesh %-8s dV/V0 %+.2e  "
           "wall %.2f s  ETA %.2f s%s%s\n",
@@ -217,14 +233,22 @@ int main(int argc, char** argv) {
                 100.0 * remeshes / std::max(steps, 1L));
     std::printf("  nonlinear iterations %ld (%.2f per step)\n", iterations,
                 double(iterations) / std::max(steps, 1L));
-    std::printf("  particles removed   %zu (left the domain or met a wall node), merged %zu, "
-                "added %zu, wall corrections %zu; %zu nodes at the end\n",
-                removed, merged, inserted, wallCorrections, state.nodes.size());
+    std::printf(
+        "  particles removed   %zu (left the domain or met a wall node), merged %zu, "
+        "added %zu, wall corrections %zu; %zu nodes at the end\n",
+        removed, merged, inserted, wallCorrections, state.nodes.size());
     for (std::size_t m = 0; m < audit.names().size(); ++m)
-      std::printf("  volume drift %-10s max %.3e  final %+.3e  (|V - V0|/V0), of which "
-                  "remeshing %+.3e\n",
-                  audit.names()[m].c_str(), audit.maxDrift(m), audit.finalDrift(m),
-                  audit.initial()[m] > 0 ? remeshVolumeChange[m] / audit.initial()[m] : 0.0);
+      std::printf(
+          "  volume drift %-10s max %.3e  final %+.3e  (|V - V0|/V0), of which "
+          "remeshing %+.3e\n",
+          audit.names()[m].c_str(), audit.maxDrift(m), audit.finalDrift(m),
+          audit.initial()[m] > 0 ? remeshVolumeChange[m] / audit.initial()[m] : 0.0);
+    if (volumeCorrection.active())
+      for (std::size_t m = 0; m < audit.names().size(); ++m)
+        std::printf(
+            "  volume correction %-10s asked for %+.3e of V0 over the run (the drift "
+            "without it is about the sum of both)\n",
+            audit.names()[m].c_str(), volumeCorrection.requested(m));
     const double other = total - split.meshing - split.assembly - split.linearSolve - split.output;
     std::printf(
         "  wall time %.3f s: meshing %.3f, assembly %.3f, linear solve %.3f, output %.3f, "
