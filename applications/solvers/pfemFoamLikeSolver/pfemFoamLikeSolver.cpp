@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
 
     TimeSplit split;
     std::vector<double> remeshVolumeChange(state.nodes.materialNames.size(), 0.0);
-    long steps = 0, remeshes = 0, iterations = 0, retries = 0;
+    long steps = 0, remeshes = 0, iterations = 0, retries = 0, factorizations = 0;
     std::size_t removed = 0, wallCorrections = 0, merged = 0, inserted = 0;
     bool remeshNow = true;  // the start folder's mesh may come from another alpha
     std::string nextRemeshReason = "start";
@@ -166,6 +166,7 @@ int main(int argc, char** argv) {
         split.assembly += report.assemblySeconds;
         split.linearSolve += report.linearSolveSeconds;
         iterations += report.iterations;
+        factorizations += report.factorizations;
         if (report.converged) break;
         ++retries;
         std::printf("  step at t = %.6g with dt = %.3g failed (%s): retrying with dt/2\n",
@@ -231,8 +232,8 @@ int main(int argc, char** argv) {
                 timeName(state.time, control.timePrecision).c_str(), steps, retries);
     std::printf("  remeshes            %ld (%.1f%% of steps)\n", remeshes,
                 100.0 * remeshes / std::max(steps, 1L));
-    std::printf("  nonlinear iterations %ld (%.2f per step)\n", iterations,
-                double(iterations) / std::max(steps, 1L));
+    std::printf("  nonlinear iterations %ld (%.2f per step), matrix factorizations %ld\n",
+                iterations, double(iterations) / std::max(steps, 1L), factorizations);
     std::printf(
         "  particles removed   %zu (left the domain or met a wall node), merged %zu, "
         "added %zu, wall corrections %zu; %zu nodes at the end\n",
