@@ -25,6 +25,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -223,7 +224,10 @@ void writeVtu(const fs::path& file, vtkUnstructuredGrid* grid) {
   ErrorCollector errors;  // declared first: it must outlive the VTK object it watches
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   errors.watch(writer);
-  writer->SetFileName(file.c_str());
+  // Rendered in memory and written with one system call: to a file, VTK issues a write and
+  // a seek for every small piece (thousands per time folder), which made the output a third
+  // of a small run (damBreak at a/8).
+  writer->WriteToOutputStringOn();
   writer->SetInputData(grid);
   writer->SetDataModeToAppended();
   writer->SetEncodeAppendedData(0);  // raw binary; VTK's default is base64
@@ -234,6 +238,11 @@ void writeVtu(const fs::path& file, vtkUnstructuredGrid* grid) {
   if (writer->Write() != 1 || errors.failed())
     throw std::runtime_error("cannot write " + file.string() + ": " +
                              (errors.failed() ? errors.messages() : "VTK writer failed"));
+  const std::string bytes = writer->GetOutputString();
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 
 // The error for a file we could not make sense of.

@@ -15,23 +15,22 @@ void DataFile::append(const std::vector<double>& row) {
   if (row.size() != columns_.size())
     throw std::logic_error("DataFile " + file_.string() + ": row of the wrong length");
   rows_.push_back(row);
+  // Formatted once: flush() rewrites the whole file at every write time of a long run.
+  char buffer[32];
+  for (std::size_t k = 0; k < row.size(); ++k) {
+    std::snprintf(buffer, sizeof buffer, k ? " %.10g" : "%.10g", row[k]);
+    text_ += buffer;
+  }
+  text_ += '\n';
 }
 
 void DataFile::flush() const {
-  std::string text;
-  for (const std::string& c : comments_) text += "# " + c + "\n";
-  text += "#";
-  for (const std::string& c : columns_) text += " " + c;
-  text += "\n";
-  char buffer[32];
-  for (const auto& row : rows_) {
-    for (std::size_t k = 0; k < row.size(); ++k) {
-      std::snprintf(buffer, sizeof buffer, k ? " %.10g" : "%.10g", row[k]);
-      text += buffer;
-    }
-    text += "\n";
-  }
-  writeFileAtomically(file_, text);
+  std::string header;
+  for (const std::string& c : comments_) header += "# " + c + "\n";
+  header += "#";
+  for (const std::string& c : columns_) header += " " + c;
+  header += "\n";
+  writeFileAtomically(file_, header + text_);
 }
 
 std::filesystem::path postProcessingFile(const std::filesystem::path& caseDir,

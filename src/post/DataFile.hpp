@@ -22,6 +22,7 @@ class DataFile {
   std::filesystem::path file_;
   std::vector<std::string> columns_, comments_;
   std::vector<std::vector<double>> rows_;
+  std::string text_;  // rows_ as written
 };
 
 // postProcessing/<function>/<startTimeName>/<fileName>
