@@ -18,10 +18,10 @@ cp system/pfemSolution pfemSolution.base
 
 echo "| linear | nonlinear | refactorize | steps (retries) | iterations/step | linear solve s | assembly s | meshing s | wall s | user s |"
 echo "|---|---|---|---|---:|---:|---:|---:|---:|---:|"
-for variant in "staticPivotLU anderson whenSlow" "klu anderson whenSlow" \
+for variant in "ldlt anderson whenSlow" "klu anderson whenSlow" \
                "umfpack anderson whenSlow" "sparseLU anderson whenSlow" \
-               "staticPivotLU fixedPoint whenSlow" "staticPivotLU anderson everyStep" \
-               "staticPivotLU anderson everyIteration" "klu anderson everyIteration"; do
+               "ldlt fixedPoint whenSlow" "ldlt anderson everyStep" \
+               "ldlt anderson everyIteration" "klu anderson everyIteration"; do
   set -- $variant
   cp pfemSolution.base system/pfemSolution
   printf 'linear { solver %s; }\nnonlinear { solver %s; refactorize %s; }\n' "$1" "$2" "$3" \

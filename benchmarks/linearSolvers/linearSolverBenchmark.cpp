@@ -176,7 +176,6 @@ void solverTables(const std::vector<int>& sizes, int repeat) {
         "backward error |\n");
     std::printf("|---|---:|---:|---:|---:|\n");
     std::vector<Row> rows;
-    rows.push_back(pfemSolver(LinearSolverType::staticPivotLU, s.matrix, s.rhs, repeat));
     rows.push_back(pfemSolver(LinearSolverType::klu, s.matrix, s.rhs, repeat));
     rows.push_back(pfemSolver(LinearSolverType::umfpack, s.matrix, s.rhs, repeat));
     rows.push_back(pfemSolver(LinearSolverType::sparseLU, s.matrix, s.rhs, repeat));
@@ -195,7 +194,7 @@ void solverTables(const std::vector<int>& sizes, int repeat) {
         "backward error |\n");
     std::printf("|---|---:|---:|---:|---:|\n");
     rows.clear();
-    rows.push_back(pfemSolver(LinearSolverType::staticPivotLU, sym.matrix, sym.rhs, repeat));
+    rows.push_back(pfemSolver(LinearSolverType::ldlt, sym.matrix, sym.rhs, repeat));
     rows.push_back(pfemSolver(LinearSolverType::klu, sym.matrix, sym.rhs, repeat));
     rows.push_back(eigenSolver<Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>>>(
         "Eigen SimplicialLDLT (AMD)", sym.matrix, sym.rhs, repeat));
@@ -231,10 +230,9 @@ void stepTables(const std::vector<int>& sizes, int steps, bool defaultOnly) {
       "factorizations/step | assembly | linear solve | other | step (CPU) |\n");
   std::printf("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   const std::vector<StepVariant> variants{
-      {LinearSolverType::staticPivotLU, NonlinearSolverType::anderson, Refactorization::whenSlow},
-      {LinearSolverType::staticPivotLU, NonlinearSolverType::anderson, Refactorization::everyStep},
-      {LinearSolverType::staticPivotLU, NonlinearSolverType::anderson,
-       Refactorization::everyIteration},
+      {LinearSolverType::ldlt, NonlinearSolverType::anderson, Refactorization::whenSlow},
+      {LinearSolverType::ldlt, NonlinearSolverType::anderson, Refactorization::everyStep},
+      {LinearSolverType::ldlt, NonlinearSolverType::anderson, Refactorization::everyIteration},
       {LinearSolverType::klu, NonlinearSolverType::anderson, Refactorization::whenSlow},
       {LinearSolverType::klu, NonlinearSolverType::fixedPoint, Refactorization::whenSlow},
       {LinearSolverType::klu, NonlinearSolverType::anderson, Refactorization::everyStep},

@@ -4,12 +4,11 @@
 #include <umfpack.h>
 
 #include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <array>
 #include <cmath>
 #include <stdexcept>
-
-#include "solve/StaticPivotLU.hpp"
 
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -23,7 +22,7 @@ constexpr std::array<std::pair<LinearSolverType, std::string_view>, 4> solverNam
     {LinearSolverType::sparseLU, "sparseLU"},
     {LinearSolverType::umfpack, "umfpack"},
     {LinearSolverType::klu, "klu"},
-    {LinearSolverType::staticPivotLU, "staticPivotLU"},
+    {LinearSolverType::ldlt, "ldlt"},
 }};
 
 using SparseMatrix = LinearSolver::SparseMatrix;
@@ -197,19 +196,28 @@ class KluSolver final : public LinearSolver {
   int n_ = 0;
 };
 
-class StaticPivotLUSolver final : public LinearSolver {
+// Eigen SimplicialLDLT (AMD ordering) for the symmetric step system (includeInertia no,
+// divergence at the end of the step): lumped mass and viscosity (positive definite) on the
+// velocities, -tau times a Laplacian (negative definite, with p = 0 on the free surface) on
+// the pressures. Such a symmetric quasi-definite matrix has an LDL^T factorization for every
+// symmetric ordering, with the sign of each pivot that of its block (Vanderbei, SIAM J.
+// Optim. 5, 1995), so no pivoting is needed. A pivot whose sign or size says otherwise (a
+// pressure island with no free-surface node, a matrix that is not quasi-definite) hands the
+// matrix to KLU, which pivots. Only the lower triangle is read: StepSettings allows this
+// solver only where the matrix is symmetric.
+class LdltSolver final : public LinearSolver {
  public:
   void analyzePattern(const SparseMatrix& matrix) override {
     requireCompressedSquare(matrix);
-    lu_.analyze(static_cast<int>(matrix.rows()), matrix.outerIndexPtr(), matrix.innerIndexPtr());
+    ldlt_.analyzePattern(matrix);
     fallbackAnalysed_ = false;
   }
   bool factorize(const SparseMatrix& matrix) override {
-    if (lu_.factorize(matrix.valuePtr())) {
+    ldlt_.factorize(matrix);
+    if (ldlt_.info() == Eigen::Success && pivotsAgreeWithBlocks(matrix)) {
       usingFallback_ = false;
       return true;
     }
-    // A pivot too small for a factorization without pivoting: pivot this matrix.
     if (!fallback_) fallback_ = std::make_unique<KluSolver>();
     if (!fallbackAnalysed_) {
       fallback_->analyzePattern(matrix);
@@ -221,18 +229,27 @@ class StaticPivotLUSolver final : public LinearSolver {
     return usingFallback_;
   }
   void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
-    if (usingFallback_) {
+    if (usingFallback_)
       fallback_->solve(b, x);
-      return;
-    }
-    if (x.data() != b.data()) x = b;
-    lu_.solve(x.data());
+    else
+      x = ldlt_.solve(b);
   }
-  LinearSolverType type() const override { return LinearSolverType::staticPivotLU; }
+  LinearSolverType type() const override { return LinearSolverType::ldlt; }
   long fallbacks() const override { return fallbacks_; }
 
  private:
-  StaticPivotLU lu_;
+  // D_k has the sign of the permuted diagonal entry A_kk and is not negligible against it.
+  bool pivotsAgreeWithBlocks(const SparseMatrix& matrix) {
+    diagonal_ = ldlt_.permutationP() * matrix.diagonal();
+    const auto& pivots = ldlt_.vectorD();
+    for (Eigen::Index k = 0; k < pivots.size(); ++k)
+      if (!(pivots[k] * diagonal_[k] > 0) ||
+          !(std::abs(pivots[k]) > 1e-12 * std::abs(diagonal_[k])))
+        return false;
+    return true;
+  }
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+  Eigen::VectorXd diagonal_;
   std::unique_ptr<KluSolver> fallback_;
   bool fallbackAnalysed_ = false, usingFallback_ = false;
   long fallbacks_ = 0;
@@ -267,8 +284,8 @@ std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type) {
       return std::make_unique<UmfpackSolver>();
     case LinearSolverType::klu:
       return std::make_unique<KluSolver>();
-    case LinearSolverType::staticPivotLU:
-      return std::make_unique<StaticPivotLUSolver>();
+    case LinearSolverType::ldlt:
+      return std::make_unique<LdltSolver>();
   }
   throw std::logic_error("makeLinearSolver: unknown type");
 }

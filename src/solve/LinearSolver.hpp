@@ -14,12 +14,12 @@
 namespace pfem {
 
 enum class LinearSolverType {
-  sparseLU,       // Eigen SparseLU, COLAMD ordering (no external library)
-  umfpack,        // SuiteSparse UMFPACK (multifrontal LU), symbolic analysis kept
-  klu,            // SuiteSparse KLU: full pivoting factorization after each analysis, then
-                  // klu_refactor (same pivots) while the pivots stay good
-  staticPivotLU,  // LU with diagonal pivots on the AMD-ordered symmetric pattern
-                  // (StaticPivotLU.hpp); KLU for a matrix that needs pivoting
+  sparseLU,  // Eigen SparseLU, COLAMD ordering (no external library)
+  umfpack,   // SuiteSparse UMFPACK (multifrontal LU), symbolic analysis kept
+  klu,       // SuiteSparse KLU: full pivoting factorization after each analysis, then
+             // klu_refactor (same pivots) while the pivots stay good
+  ldlt,      // Eigen SimplicialLDLT (AMD) for the symmetric quasi-definite system of
+             // includeInertia no; KLU for a matrix whose pivots need pivoting
 };
 
 std::string_view linearSolverName(LinearSolverType type);

@@ -53,12 +53,6 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
                     : when == "everyStep"    ? Refactorization::everyStep
                                              : Refactorization::whenSlow;
   }
-  if (const Dictionary* d = pfemSolution.findDict("linear")) {
-    d->checkKeys({"solver"});
-    const std::string name =
-        choice(*d, "solver", std::string(linearSolverName(s.linearSolver)), linearSolverNames());
-    s.linearSolver = *linearSolverFromName(name);
-  }
   if (const Dictionary* d = pfemSolution.findDict("stabilization")) {
     d->checkKeys({"tauFactor", "includeInertia"});
     s.includeInertia = d->getOrDefault<bool>("includeInertia", s.includeInertia);
@@ -76,6 +70,20 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
     s.midpointDivergence =
         choice(*d, "divergenceAt", std::string(s.midpointDivergence ? "midpoint" : "end"),
                {"end", "midpoint"}) == "midpoint";
+  }
+  // The linear solver last: its default and its check depend on the symmetry.
+  const Dictionary* linear = pfemSolution.findDict("linear");
+  if (linear) linear->checkKeys({"solver"});
+  const Entry* named = linear ? linear->findEntry("solver") : nullptr;
+  if (!named) {
+    s.linearSolver = s.symmetricSystem() ? LinearSolverType::ldlt : LinearSolverType::klu;
+  } else {
+    const std::string name = choice(*linear, "solver", "ldlt", linearSolverNames());
+    s.linearSolver = *linearSolverFromName(name);
+    if (s.linearSolver == LinearSolverType::ldlt && !s.symmetricSystem())
+      named->error(
+          "solver ldlt needs a symmetric matrix: stabilization { includeInertia no; } "
+          "and continuity { divergenceAt end; }; use klu (or umfpack, sparseLU) here");
   }
   return s;
 }

@@ -10,8 +10,14 @@
 //       andersonDepth  3;
 //       refactorize    whenSlow;  // everyIteration | everyStep | whenSlow (see below)
 //   }
-//   linear        { solver staticPivotLU; }  // staticPivotLU | klu | umfpack | sparseLU
-//   stabilization { tauFactor 1; includeInertia yes; }
+//   linear        { solver ldlt; }   // ldlt | klu | umfpack | sparseLU; default: ldlt
+//                 // when the system is symmetric (includeInertia no, divergenceAt end),
+//                 // else klu (benchmarks/linearSolvers/README.md)
+//   stabilization { tauFactor 1; includeInertia no; }
+//                 // includeInertia yes adds rho (u - u^n)/dt to the PSPG residual: the
+//                 // consistent form, but the matrix is then unsymmetric (LU instead of
+//                 // LDL^T); on damBreak and sloshing it changed the front by less than the
+//                 // run-to-run scatter and the sloshing period by 0.4% (the README's table)
 //   continuity    { divergenceAt end; }    // end | midpoint (of the step). The midpoint
 //                 // conserves the area of an element whose constraint holds exactly
 //                 // (fem/P1Element.hpp), but on damBreak at a/16 it drifted more (5.8%
@@ -43,13 +49,16 @@ struct StepSettings {
   Refactorization refactorize = Refactorization::whenSlow;
   // The fastest on damBreak-sized systems, as accurate as the others, and KLU where a
   // matrix would need pivoting (benchmarks/linearSolvers/README.md).
-  LinearSolverType linearSolver = LinearSolverType::staticPivotLU;
+  LinearSolverType linearSolver = LinearSolverType::ldlt;
   double tauFactor = 1.0;
-  bool includeInertia = true;
+  bool includeInertia = false;
   bool midpointDivergence = false;
 
-  // Reads the `nonlinear`, `linear` and `stabilization` sub-dictionaries of pfemSolution
-  // (checkKeys on those only). InputError, with the key path, on a bad value.
+  // Whether the step matrix is symmetric (what the ldlt solver needs).
+  bool symmetricSystem() const { return !includeInertia && !midpointDivergence; }
+
+  // Reads the `nonlinear`, `linear`, `stabilization` and `continuity` sub-dictionaries of
+  // pfemSolution (checkKeys on those only). InputError, with the key path, on a bad value.
   static StepSettings read(const Dictionary& pfemSolution);
 };
 

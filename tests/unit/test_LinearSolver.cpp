@@ -1,7 +1,7 @@
 // The sparse direct solvers on the PFEM saddle-point system of a jittered water column
 // (fem/LatticeTank.hpp): they agree with each other and with a manufactured solution,
 // stay accurate when the values change on a kept pattern (refactorization), report
-// singular matrices, and the pivot-free LU hands matrices that need pivoting to KLU.
+// singular matrices, and the LDL^T solver hands matrices that are not quasi-definite to KLU.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -9,7 +9,6 @@
 #include "fem/LatticeTank.hpp"
 #include "fem/SystemAssembler.hpp"
 #include "solve/LinearSolver.hpp"
-#include "solve/StaticPivotLU.hpp"
 
 namespace pfem {
 namespace {
@@ -17,8 +16,7 @@ namespace {
 using SparseMatrix = LinearSolver::SparseMatrix;
 
 const std::vector<LinearSolverType> allTypes{LinearSolverType::sparseLU, LinearSolverType::umfpack,
-                                             LinearSolverType::klu,
-                                             LinearSolverType::staticPivotLU};
+                                             LinearSolverType::klu, LinearSolverType::ldlt};
 
 struct SaddleSystem {
   CaseState state;
@@ -85,6 +83,7 @@ TEST(LinearSolver, AllSolversAgreeOnTheSaddleSystem) {
     const Eigen::VectorXd b = A * exact;
     std::vector<Eigen::VectorXd> solutions;
     for (LinearSolverType type : allTypes) {
+      if (type == LinearSolverType::ldlt && inertia) continue;  // reads the lower triangle only
       SCOPED_TRACE(std::string(linearSolverName(type)));
       auto solver = makeLinearSolver(type);
       EXPECT_EQ(solver->type(), type);
@@ -92,7 +91,7 @@ TEST(LinearSolver, AllSolversAgreeOnTheSaddleSystem) {
       ASSERT_TRUE(solver->factorize(A)) << solver->failure();
       Eigen::VectorXd x;
       solver->solve(b, x);
-      // Errors seen: ~1e-15 (KLU, UMFPACK, pivot-free LU) to ~1e-12 (Eigen SparseLU);
+      // Errors seen: ~1e-15 (KLU, UMFPACK, LDL^T) to ~1e-12 (Eigen SparseLU);
       // 1e-10 leaves room for other meshes without hiding a wrong factorization (~1).
       EXPECT_LT(s.blockError(x, exact), 1e-10);
       solutions.push_back(x);
@@ -111,7 +110,7 @@ TEST(LinearSolver, RefactorizationOnTheSamePatternStaysAccurate) {
     // Values change by a factor 3 in dt (mass and tau) and by the motion: the pivots kept by
     // KLU's refactorization must still be good, the others refactorize from scratch.
     for (double dt : {1e-3, 1.5e-3, 3e-3, 1e-3}) {
-      s.assemble(dt, true);
+      s.assemble(dt, type != LinearSolverType::ldlt);  // LDL^T: the symmetric system
       const SparseMatrix& A = s.assembler.matrix();
       if (!analysed) solver->analyzePattern(A);
       analysed = true;
@@ -151,19 +150,19 @@ TEST(LinearSolver, ReportsSingularMatrices) {
   }
 }
 
-TEST(LinearSolver, StaticPivotLUHandsMatricesThatNeedPivotingToKLU) {
+TEST(LinearSolver, LdltHandsMatricesThatAreNotQuasiDefiniteToKLU) {
+  const Eigen::Vector3d exact(1.0, -2.0, 0.5);
+  Eigen::VectorXd x;
   Eigen::MatrixXd dense(3, 3);
-  dense << 0, 2, 0, 1, 0, 3, 0, 1, 4;  // zero first pivot: impossible without pivoting
+  dense << 0, 2, 0, 2, 0, 3, 0, 3, 4;  // symmetric, zero first pivot: needs pivoting
   const SparseMatrix A = fromDense(dense);
-  auto solver = makeLinearSolver(LinearSolverType::staticPivotLU);
+  auto solver = makeLinearSolver(LinearSolverType::ldlt);
   solver->analyzePattern(A);
   ASSERT_TRUE(solver->factorize(A)) << solver->failure();
   EXPECT_EQ(solver->fallbacks(), 1);
-  const Eigen::Vector3d exact(1.0, -2.0, 0.5);
-  Eigen::VectorXd x;
   solver->solve(A * exact, x);
   EXPECT_LT((x - exact).norm(), 1e-14);
-  // A matrix of the same pattern that needs no pivoting goes back to the pivot-free LU.
+  // Same pattern, quasi-definite values (here positive definite): back to LDL^T.
   dense(0, 0) = 5.0;
   dense(1, 1) = 6.0;
   const SparseMatrix B = fromDense(dense);
@@ -171,15 +170,15 @@ TEST(LinearSolver, StaticPivotLUHandsMatricesThatNeedPivotingToKLU) {
   EXPECT_EQ(solver->fallbacks(), 1);
   solver->solve(B * exact, x);
   EXPECT_LT((x - exact).norm(), 1e-14);
-}
-
-TEST(StaticPivotLU, RefusesAnUnsymmetricPattern) {
-  Eigen::MatrixXd dense(2, 2);
-  dense << 1, 1, 0, 1;
-  SparseMatrix A = dense.sparseView();
-  A.makeCompressed();
-  StaticPivotLU lu;
-  EXPECT_THROW(lu.analyze(2, A.outerIndexPtr(), A.innerIndexPtr()), std::invalid_argument);
+  // Indefinite with a positive diagonal: LDL^T exists but some pivot is negative under a
+  // positive diagonal entry, whatever the ordering (else the matrix would be positive
+  // definite). Not quasi-definite: to KLU.
+  dense << 1, 2, 0, 2, 1, 3, 0, 3, 4;
+  const SparseMatrix C = fromDense(dense);
+  ASSERT_TRUE(solver->factorize(C));
+  EXPECT_EQ(solver->fallbacks(), 2);
+  solver->solve(C * exact, x);
+  EXPECT_LT((x - exact).norm(), 1e-14);
 }
 
 TEST(LinearSolver, NamesRoundTrip) {

@@ -191,8 +191,7 @@ TEST(PfemStepSolver, TheFixedPointDoesNotDependOnTheIteration) {
         variant == 1 ? NonlinearSolverType::fixedPoint : NonlinearSolverType::anderson;
     settings.refactorize =
         variant == 2 ? Refactorization::everyIteration : Refactorization::whenSlow;
-    settings.linearSolver =
-        variant == 2 ? LinearSolverType::umfpack : LinearSolverType::staticPivotLU;
+    settings.linearSolver = variant == 2 ? LinearSolverType::umfpack : LinearSolverType::ldlt;
     PfemStepSolver solver(settings, water());
     Nodes nodes = state.nodes;
     const StepReport r = solver.solve(nodes, state.triangles, dt, Vector(0, -g), true);
@@ -359,9 +358,14 @@ TEST(StepSettings, DefaultsAndValues) {
   EXPECT_EQ(defaults.maxIterations, 20);
   EXPECT_EQ(defaults.andersonDepth, 3);
   EXPECT_EQ(defaults.refactorize, Refactorization::whenSlow);
-  EXPECT_EQ(defaults.linearSolver, LinearSolverType::staticPivotLU);
+  EXPECT_EQ(defaults.linearSolver, LinearSolverType::ldlt);
   EXPECT_EQ(defaults.tauFactor, 1.0);
-  EXPECT_TRUE(defaults.includeInertia);
+  EXPECT_FALSE(defaults.includeInertia);
+  // The unsymmetric system gets a pivoting LU by default.
+  EXPECT_EQ(readSettings("stabilization { includeInertia yes; }").linearSolver,
+            LinearSolverType::klu);
+  EXPECT_EQ(readSettings("continuity { divergenceAt midpoint; }").linearSolver,
+            LinearSolverType::klu);
 
   const StepSettings s = readSettings(
       "nonlinear { solver fixedPoint; tolerance 1e-8; maxIterations 30; andersonDepth 5; "
@@ -388,8 +392,11 @@ TEST(StepSettings, BadInputNamesTheKey) {
   expectInputError("nonlinear { refactorize sometimes; }", "nonlinear/refactorize", "whenSlow");
   expectInputError("linear { solver umfpak; }", "linear/solver", "did you mean 'umfpack'");
   expectInputError("linear { solver klu; ordering amd; }", "linear/ordering", "");
+  expectInputError("linear { solver ldlt; }\nstabilization { includeInertia yes; }",
+                   "linear/solver", "symmetric");
   expectInputError("stabilization { tauFactor 0; }", "stabilization/tauFactor", "positive");
-  expectInputError("stabilization { tauFactor 2; }", "stabilization/tauFactor", "below 2");
+  expectInputError("stabilization { tauFactor 2; includeInertia yes; }", "stabilization/tauFactor",
+                   "below 2");
   expectInputError("stabilization { includeInertia maybe; }", "stabilization/includeInertia", "");
 }
 

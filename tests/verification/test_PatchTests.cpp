@@ -302,24 +302,37 @@ CaseState freeBlob(const Vector& velocity) {
   return state;
 }
 
+// With the inertia term the PSPG residual rho (u - u^n)/dt + grad p - rho b vanishes in free
+// fall: no pressure, u = u0 + t b to round-off. Without it (the default) the residual is
+// -rho b, whose rows cancel at every interior node except through the variation of tau
+// between elements (its viscous part 8 eta/h^2 is 5e-5 of 2 rho/dt here, and the jitter
+// moves h by 20%): a pressure of order (dtau/tau) rho g h ~ 2e-5 * 200 Pa = 4e-3 Pa, and a
+// velocity error of order dt grad p / rho ~ 1e-6 m/s. The bounds leave a factor 4-5.
 TEST(FreeFall, BlobAcceleratesAtGWithoutPressure) {
   const Vector b(0.0, -g);
   const Vector u0(0.4, 0.3);
   const double dt = 5e-3;
-  CaseState state = freeBlob(u0);
-  PfemStepSolver solver(StepSettings{}, water());
-  for (int step = 0; step < 3; ++step) {
-    const Vector expected = u0 + (step + 1) * dt * b;
-    const StepReport r = solver.solve(state.nodes, state.triangles, dt, b, step == 0);
-    ASSERT_TRUE(r.converged) << r.failure;
-    double maxVelocityError = 0.0, maxPressure = 0.0;
-    for (std::size_t n = 0; n < state.nodes.size(); ++n) {
-      maxVelocityError = std::max(maxVelocityError, (state.nodes.u[n] - expected).norm());
-      maxPressure = std::max(maxPressure, std::abs(state.nodes.p[n]));
-      state.nodes.x[n] += dt * state.nodes.u[n];
+  for (bool inertia : {true, false}) {
+    SCOPED_TRACE(inertia ? "includeInertia yes" : "includeInertia no");
+    CaseState state = freeBlob(u0);
+    StepSettings settings;
+    settings.includeInertia = inertia;
+    settings.linearSolver = inertia ? LinearSolverType::klu : LinearSolverType::ldlt;
+    PfemStepSolver solver(settings, water());
+    for (int step = 0; step < 3; ++step) {
+      const Vector expected = u0 + (step + 1) * dt * b;
+      const StepReport r = solver.solve(state.nodes, state.triangles, dt, b, step == 0);
+      ASSERT_TRUE(r.converged) << r.failure;
+      double maxVelocityError = 0.0, maxPressure = 0.0;
+      for (std::size_t n = 0; n < state.nodes.size(); ++n) {
+        maxVelocityError = std::max(maxVelocityError, (state.nodes.u[n] - expected).norm());
+        maxPressure = std::max(maxPressure, std::abs(state.nodes.p[n]));
+        state.nodes.x[n] += dt * state.nodes.u[n];
+      }
+      // |u| ~ 0.5 m/s, rho g L ~ 1.6e3 Pa.
+      EXPECT_LT(maxVelocityError, inertia ? 1e-12 : 5e-6);
+      EXPECT_LT(maxPressure, inertia ? 1e-9 : 1.6e-2);
     }
-    EXPECT_LT(maxVelocityError, 1e-12);  // |u| ~ 0.5 m/s: round-off
-    EXPECT_LT(maxPressure, 1e-9);        // against rho g L ~ 1.6e3 Pa
   }
 }
 
