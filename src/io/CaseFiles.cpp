@@ -232,7 +232,8 @@ void writeVtu(const fs::path& file, vtkUnstructuredGrid* grid) {
   writer->SetDataModeToAppended();
   writer->SetEncodeAppendedData(0);  // raw binary; VTK's default is base64
   writer->SetCompressorTypeToZLib();
-  writer->SetCompressionLevel(5);
+  // Level 1: a 1.5% larger file than level 5, and 15% less output time on damBreak.
+  writer->SetCompressionLevel(1);
   writer->SetHeaderTypeToUInt64();  // UInt32 headers cap a block at 4 GiB
   writer->SetIdTypeToInt64();
   if (writer->Write() != 1 || errors.failed())
