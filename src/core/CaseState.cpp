@@ -30,6 +30,7 @@ void permute(std::vector<T>& a, const std::vector<int>& order) {
 }  // namespace
 
 void removeNodes(CaseState& state, const std::vector<bool>& keep) {
+  state.meshedPositions.clear();
   std::vector<int> newIndex(keep.size(), -1);
   int next = 0;
   for (std::size_t i = 0; i < keep.size(); ++i)
@@ -40,6 +41,7 @@ void removeNodes(CaseState& state, const std::vector<bool>& keep) {
 }
 
 void reorderNodes(CaseState& state, const std::vector<int>& order) {
+  state.meshedPositions.clear();
   Nodes& n = state.nodes;
   if (order.size() != n.size()) throw std::logic_error("reorderNodes: order has the wrong size");
   std::vector<int> newIndex(order.size());

@@ -17,11 +17,15 @@ struct CaseState {
   double time = 0.0;
   std::int64_t timeIndex = 0;  // number of steps taken since the case began
   Nodes nodes;
-  std::vector<Triangle> triangles;   // the current mesh (alpha shape)
+  std::vector<Triangle> triangles;    // the current mesh (alpha shape)
   std::vector<Segment> wallSegments;  // the wall polylines, as pairs of wall nodes
   // Solver state that a restart needs to continue exactly as a straight run would
   // (e.g. "deltaT", "stepsSinceRemesh"). Written as VTK field data.
   std::map<std::string, double> solverState;
+  // Where each node was when `triangles` were made (the remeshing criterion measures
+  // distortion and new contacts from there); empty when unknown. Written as point data
+  // "meshedX" when given. removeNodes and reorderNodes empty it: the mesh is then stale.
+  std::vector<Vector> meshedPositions;
 };
 
 }  // namespace pfem

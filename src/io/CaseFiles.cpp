@@ -195,6 +195,18 @@ vtkSmartPointer<vtkUnstructuredGrid> toGrid(const CaseState& state) {
     for (vtkIdType i = 0; i < n; ++i) array->SetValue(i, (nodes.flags[i] & flag.bit) ? 1 : 0);
     pointData->AddArray(array);
   }
+  if (!state.meshedPositions.empty()) {
+    if (state.meshedPositions.size() != nodes.size())
+      throw std::logic_error("writeTimeFolder: meshedPositions has " +
+                             std::to_string(state.meshedPositions.size()) + " entries for " +
+                             std::to_string(nodes.size()) + " nodes");
+    auto meshed = namedArray<vtkDoubleArray>("meshedX", 3, n);
+    for (vtkIdType i = 0; i < n; ++i) {
+      const double x[3] = {state.meshedPositions[i].x(), state.meshedPositions[i].y(), 0.0};
+      meshed->SetTypedTuple(i, x);
+    }
+    pointData->AddArray(meshed);
+  }
   if (!nodes.elasticStress.empty()) {
     auto stress = namedArray<vtkDoubleArray>("elasticStress", 3, n);
     for (vtkIdType i = 0; i < n; ++i) stress->SetTypedTuple(i, nodes.elasticStress[i].data());
@@ -307,8 +319,18 @@ CaseState fromGrid(const fs::path& file, vtkUnstructuredGrid* grid) {
   if (pointData->GetAbstractArray("elasticStress"))
     stress = typedArray<double>(file, pointData, "point", "elasticStress", 3, n, "Float64");
 
+  vtkAOSDataArrayTemplate<double>* meshed = nullptr;
+  if (pointData->GetAbstractArray("meshedX"))
+    meshed = typedArray<double>(file, pointData, "point", "meshedX", 3, n, "Float64");
+
   const auto count = static_cast<std::size_t>(n);
   nodes.resize(count, stress != nullptr);
+  if (meshed) {
+    state.meshedPositions.resize(count);
+    for (vtkIdType i = 0; i < n; ++i)
+      state.meshedPositions[static_cast<std::size_t>(i)] =
+          Vector(meshed->GetTypedComponent(i, 0), meshed->GetTypedComponent(i, 1));
+  }
   for (vtkIdType i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     double position[3];

@@ -15,15 +15,21 @@ double shapeQuality(const Vector& a, const Vector& b, const Vector& c) {
 }
 
 void RemeshCriterion::meshChanged(const Nodes& nodes, const std::vector<Triangle>& triangles) {
-  steps_ = 0;
-  meshedPositions_ = nodes.x;
+  restore(triangles, nodes.x, 0);
+}
+
+void RemeshCriterion::restore(const std::vector<Triangle>& triangles,
+                              const std::vector<Vector>& meshedPositions, int stepsSinceRemesh) {
+  steps_ = stepsSinceRemesh;
+  meshedPositions_ = meshedPositions;
+  const std::vector<Vector>& x = meshedPositions_;
   referenceQuality_.resize(triangles.size());
   for (std::size_t e = 0; e < triangles.size(); ++e) {
     const Triangle& t = triangles[e];
-    referenceQuality_[e] = shapeQuality(nodes.x[t[0]], nodes.x[t[1]], nodes.x[t[2]]);
+    referenceQuality_[e] = shapeQuality(x[t[0]], x[t[1]], x[t[2]]);
   }
   // Adjacency: each node's neighbours through the triangles, as sorted unique lists.
-  const std::size_t n = nodes.size();
+  const std::size_t n = x.size();
   std::vector<int> count(n + 1, 0);
   for (const Triangle& t : triangles)
     for (int k = 0; k < 3; ++k) count[t[k] + 1] += 2;

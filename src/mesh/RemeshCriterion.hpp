@@ -25,6 +25,11 @@ class RemeshCriterion {
 
   // Call right after a (re)mesh: records the element qualities and the mesh neighbours.
   void meshChanged(const Nodes& nodes, const std::vector<Triangle>& triangles);
+  // The state meshChanged() and needsRemesh() left, for a restart: the mesh `triangles`
+  // was made with the nodes at `meshedPositions`, stepsSinceRemesh steps ago.
+  void restore(const std::vector<Triangle>& triangles, const std::vector<Vector>& meshedPositions,
+               int stepsSinceRemesh);
+  const std::vector<Vector>& meshedPositions() const { return meshedPositions_; }
 
   // Call after the particles moved: true if the next step needs a new mesh; reason()
   // then says why (for the log).
@@ -37,7 +42,7 @@ class RemeshCriterion {
 
   RemeshingControls controls_;
   std::vector<double> referenceQuality_;
-  std::vector<Vector> meshedPositions_;  // positions when the mesh was made
+  std::vector<Vector> meshedPositions_;           // positions when the mesh was made
   std::vector<int> neighbourStart_, neighbours_;  // mesh adjacency (CSR), sorted
   int steps_ = 0;
   std::string reason_;

@@ -112,6 +112,11 @@ void expectEqualStates(const CaseState& expected, const CaseState& actual) {
     for (int c = 0; c < 3; ++c)
       expectSameBits(a.elasticStress[i][c], b.elasticStress[i][c],
                      "elastic stress of node " + std::to_string(i));
+  ASSERT_EQ(expected.meshedPositions.size(), actual.meshedPositions.size());
+  for (std::size_t i = 0; i < expected.meshedPositions.size(); ++i)
+    for (int c = 0; c < 2; ++c)
+      expectSameBits(expected.meshedPositions[i][c], actual.meshedPositions[i][c],
+                     "meshed position of node " + std::to_string(i));
   EXPECT_EQ(a.materialNames, b.materialNames);
   EXPECT_EQ(a.patchNames, b.patchNames);
   EXPECT_EQ(expected.triangles, actual.triangles);
@@ -185,6 +190,18 @@ TEST_F(CaseFilesTest, RoundTripWithoutElasticStressReadsNone) {
   const CaseState read = readTimeFolder(caseDir / "0");
   EXPECT_TRUE(read.nodes.elasticStress.empty());
   expectEqualStates(written, read);
+}
+
+TEST_F(CaseFilesTest, MeshedPositionsRoundTripAndMustMatchTheNodes) {
+  CaseState written = randomState(3, false);
+  EXPECT_TRUE(readTimeFolder(writeTimeFolder(caseDir, "0", written, false))
+                  .meshedPositions.empty());  // not given, not read
+  for (const Vector& x : written.nodes.x)
+    written.meshedPositions.push_back(x + Vector(1e-3, -2e-3));
+  expectEqualStates(written, readTimeFolder(writeTimeFolder(caseDir, "0.1", written, false)));
+  written.meshedPositions.pop_back();
+  EXPECT_THROW(writeTimeFolder(caseDir, "0.2", written, false), std::logic_error);
+  EXPECT_FALSE(fs::exists(caseDir / "0.2"));
 }
 
 TEST_F(CaseFilesTest, FileIsCompressedRawBinaryWithUInt64Headers) {

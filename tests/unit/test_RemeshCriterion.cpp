@@ -91,3 +91,26 @@ TEST(RemeshCriterion, NodeCountChangeTriggers) {
   s.nodes.add(Vector(5, 5), Vector::Zero(), 1.0, 9, 0, -1, NodeFlag::isolated);
   EXPECT_TRUE(criterion.needsRemesh(s.nodes, s.triangles));
 }
+
+// A restart rebuilds the criterion from the folder (restore): it then decides as the one
+// that saw the mesh being made and the steps since.
+TEST(RemeshCriterion, RestoredCriterionDecidesLikeTheOriginal) {
+  CaseState s = square(1.0);
+  RemeshingControls controls;
+  controls.maxStepsBetweenRemeshes = 4;
+  RemeshCriterion original(controls);
+  original.meshChanged(s.nodes, s.triangles);
+  s.nodes.x[2] = Vector(1.05, 0.95);  // a little distortion
+  ASSERT_FALSE(original.needsRemesh(s.nodes, s.triangles)) << original.reason();
+  RemeshCriterion restored(controls);
+  restored.restore(s.triangles, original.meshedPositions(), original.stepsSinceRemesh());
+  EXPECT_EQ(restored.stepsSinceRemesh(), 1);
+  for (const Vector& where : {Vector(1.1, 0.9), Vector(0.9, 0.05)}) {
+    s.nodes.x[2] = where;
+    const bool a = original.needsRemesh(s.nodes, s.triangles);
+    const bool b = restored.needsRemesh(s.nodes, s.triangles);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(original.reason(), restored.reason());
+  }
+  EXPECT_TRUE(restored.needsRemesh(s.nodes, s.triangles));  // the flattened triangle
+}

@@ -102,8 +102,29 @@ int main(int argc, char** argv) {
     auto functions = makeFunctionObjects(control.functions, context);
     VolumeCorrection volumeCorrection(controls.volumeCorrection, audit.initial());
 
+    // A folder this solver wrote holds its mesh and where the remeshing criterion stood, so
+    // that a restart goes on from them as the straight run did. The first step remeshes
+    // when the folder holds neither (blockPfemMesh's 0/), when alpha changed since, or when
+    // a remesh was due.
+    bool remeshNow = true;
+    std::string nextRemeshReason = "start";
+    if (!state.meshedPositions.empty() && state.solverState.count("remeshPending") &&
+        state.solverState["remeshPending"] == 0 && state.solverState.count("meshAlpha") &&
+        state.solverState["meshAlpha"] == controls.remeshing.alpha &&
+        state.solverState.count("stepsSinceRemesh")) {
+      remeshCriterion.restore(state.triangles, state.meshedPositions,
+                              static_cast<int>(state.solverState["stepsSinceRemesh"]));
+      remeshNow = false;
+    }
+
     auto writeNow = [&](TimeSplit& split) {
       Stopwatch clock;
+      const bool meshCurrent = remeshCriterion.meshedPositions().size() == state.nodes.size();
+      state.meshedPositions =
+          meshCurrent ? remeshCriterion.meshedPositions() : std::vector<Vector>{};
+      state.solverState["remeshPending"] = remeshNow || !meshCurrent ? 1 : 0;
+      state.solverState["stepsSinceRemesh"] = remeshCriterion.stepsSinceRemesh();
+      state.solverState["meshAlpha"] = controls.remeshing.alpha;
       state.solverState["deltaT"] = timeStep.unclipped();
       for (std::size_t m = 0; m < audit.names().size(); ++m)
         state.solverState["initialVolume." + audit.names()[m]] = audit.initial()[m];
@@ -122,8 +143,6 @@ int main(int argc, char** argv) {
     std::vector<double> remeshVolumeChange(state.nodes.materialNames.size(), 0.0);
     long steps = 0, remeshes = 0, iterations = 0, retries = 0, factorizations = 0;
     std::size_t removed = 0, wallCorrections = 0, merged = 0, inserted = 0;
-    bool remeshNow = true;  // the start folder's mesh may come from another alpha
-    std::string nextRemeshReason = "start";
     bool connectivityChanged = true;
     // Merge close particles, triangulate, add particles on long edges, triangulate again.
     auto remesh = [&] {
@@ -212,8 +231,9 @@ int main(int argc, char** argv) {
                            state.time >= control.endTime * (1 - 1e-12);
       if (written) {
         writeNow(split);
-        if (!remeshNow) nextRemeshReason = "write";
-        remeshNow = true;  // a restart from this folder then continues exactly like this run
+        // The step solver starts afresh, as it does in a run restarted from this folder (no
+        // extrapolated guess, a new factorization): both then continue alike.
+        connectivityChanged = true;
       }
 
       const double elapsed = wall.seconds();
