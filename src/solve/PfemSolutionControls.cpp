@@ -47,11 +47,7 @@ PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
                "1 + 2 minParticleDistance, so that halves are not merged again");
   }
   if (const Dictionary* t = dict.findDict("timeStepping")) {
-    t->checkKeys({"minDeltaT", "maxIncrease", "minAreaRatio"});
-    c.timeStepping.minAreaRatio =
-        t->getOrDefault<double>("minAreaRatio", c.timeStepping.minAreaRatio);
-    if (!(c.timeStepping.minAreaRatio >= 0 && c.timeStepping.minAreaRatio < 1))
-      t->error("minAreaRatio", "expected a fraction in [0, 1)");
+    t->checkKeys({"minDeltaT", "maxIncrease"});
     c.timeStepping.minDeltaT = positive(*t, "minDeltaT", c.timeStepping.minDeltaT);
     c.timeStepping.maxIncrease = t->getOrDefault<double>("maxIncrease", 1.2);
     if (!(c.timeStepping.maxIncrease >= 1)) t->error("maxIncrease", "expected a factor >= 1");

@@ -15,9 +15,7 @@
 //       maxEdgeLength    1.5;   // ... and add one in the middle of longer mesh edges (times h)
 //       remeshEveryStep  no;    // the classic PFEM choice; costs a triangulation per step
 //   }
-//   timeStepping { minDeltaT 1e-7; maxIncrease 1.2; minAreaRatio 0.25; }
-//                // minAreaRatio: dt is also limited so that no element, moved by dt u^n,
-//                // keeps less than this fraction of its area (solve/TimeStepControl.hpp)
+//   timeStepping { minDeltaT 1e-7; maxIncrease 1.2; }
 //   walls { clearance 0.05; }  // a particle never ends a step closer than clearance h to a wall
 //   domain { min (-1 -1); max (2 2); } // particles leaving it are removed (default: the
 //                                      // walls' bounding box grown by a quarter of its size)
@@ -43,8 +41,6 @@ struct RemeshingControls {
 struct TimeStepControls {
   double minDeltaT = 1e-7;
   double maxIncrease = 1.2;
-  // No element may shrink below this fraction of its area on x^n + dt u^n (0: no limit).
-  double minAreaRatio = 0.25;
 };
 
 struct DomainBox {

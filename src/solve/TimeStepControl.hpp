@@ -1,9 +1,7 @@
 #pragma once
 // Time step size (DESIGN.md section 5, step 4) and write times.
 #include <cstdint>
-#include <vector>
 
-#include "core/CaseState.hpp"
 #include "core/Nodes.hpp"
 #include "io/Time.hpp"
 #include "solve/PfemSolutionControls.hpp"
@@ -12,14 +10,6 @@ namespace pfem {
 
 // Courant number of a step: max over particles of |u| dt / h.
 double courantNumber(const Nodes& nodes, double dt);
-
-// The longest step s for which no triangle, its nodes moved to x + s u, keeps less than
-// minAreaRatio of its area (its area is quadratic in s); +infinity when none shrinks that
-// far. A Courant limit bounds how far a particle moves against its spacing, not how fast
-// a flat element at the free surface closes: such a sliver inverts at x^n + dt u, the step
-// fails and is retried with dt/2, and dt then takes several steps to grow back.
-double areaStepLimit(const Nodes& nodes, const std::vector<Triangle>& triangles,
-                     double minAreaRatio);
 
 // When to write: writeControl timeStep (every writeInterval steps), runTime (at the first
 // step ending at or after each multiple of writeInterval) or adjustableRunTime (steps are
@@ -48,12 +38,7 @@ class TimeStepControl {
   // min(maxCo h/|u|, maxDeltaT, maxIncrease * previous). Then shortened so that the run
   // lands exactly on endTime and (adjustableRunTime) on the next write time; a step that
   // would leave a sliver shorter than 1% of itself before such a time is stretched to it.
-  double propose(const Nodes& nodes, double time, const WriteSchedule& writes) {
-    return propose(nodes, {}, time, writes);
-  }
-  // The same, also limited by areaStepLimit(nodes, triangles, minAreaRatio).
-  double propose(const Nodes& nodes, const std::vector<Triangle>& triangles, double time,
-                 const WriteSchedule& writes);
+  double propose(const Nodes& nodes, double time, const WriteSchedule& writes);
 
   // The step just failed: halve it. False when the result is below minDeltaT.
   bool halve();

@@ -2,9 +2,6 @@
 // and end times, halving.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
-#include "core/InputError.hpp"
 #include "solve/TimeStepControl.hpp"
 
 using namespace pfem;
@@ -126,59 +123,5 @@ TEST(TimeStepControl, RestartContinuesTheSameSequence) {
     EXPECT_EQ(dt, expected);
     t = restarted.landingTime() >= 0 ? restarted.landingTime() : t + dt;
     writesRestarted.stepEnded(t, ++i);
-  }
-}
-
-namespace {
-// The right triangle (0,0), (1,0), (0,1) with the given velocities of its nodes.
-Nodes triangleNodes(const Vector& u0, const Vector& u1, const Vector& u2) {
-  Nodes n;
-  n.add(Vector(0, 0), u0, 1.0, 0, 0, -1, 0);
-  n.add(Vector(1, 0), u1, 1.0, 1, 0, -1, 0);
-  n.add(Vector(0, 1), u2, 1.0, 2, 0, -1, 0);
-  return n;
-}
-const std::vector<Triangle> oneTriangle{{0, 1, 2}};
-}  // namespace
-
-TEST(TimeStepControl, AreaLimitStopsAClosingElementAtTheGivenFraction) {
-  // The top node falls onto the base at 1 m/s: A(s) = (1 - s)/2, a quarter left at s = 0.75.
-  const Nodes falling = triangleNodes(Vector::Zero(), Vector::Zero(), Vector(0, -1));
-  EXPECT_NEAR(areaStepLimit(falling, oneTriangle, 0.25), 0.75, 1e-14);
-  EXPECT_NEAR(areaStepLimit(falling, oneTriangle, 0.5), 0.5, 1e-14);
-  // Both free nodes move in: 2A(s) = (1 - s)(1 - s), a quarter left at s = 0.5.
-  const Nodes squeezed = triangleNodes(Vector::Zero(), Vector(-1, 0), Vector(0, -1));
-  EXPECT_NEAR(areaStepLimit(squeezed, oneTriangle, 0.25), 0.5, 1e-14);
-  // Translation, rotation-free growth and a shear that keeps the area: no limit.
-  for (const Nodes& n : {triangleNodes(Vector(1, 2), Vector(1, 2), Vector(1, 2)),
-                         triangleNodes(Vector::Zero(), Vector(1, 0), Vector(0, 1)),
-                         triangleNodes(Vector::Zero(), Vector::Zero(), Vector(1, 0))})
-    EXPECT_TRUE(std::isinf(areaStepLimit(n, oneTriangle, 0.25)));
-  // 0 switches the limit off.
-  EXPECT_TRUE(std::isinf(areaStepLimit(falling, oneTriangle, 0.0)));
-}
-
-TEST(TimeStepControl, ProposedStepKeepsElementsFromClosing) {
-  ControlDict c = adjustable();
-  c.maxCo = 100;  // only the area limit binds
-  TimeStepControl control(c, TimeStepControls{1e-9, 1e9, 0.25}, 1.0);
-  WriteSchedule writes(c, 0.0, 0);
-  Nodes falling = triangleNodes(Vector::Zero(), Vector::Zero(), Vector(0, -40));
-  EXPECT_NEAR(control.propose(falling, oneTriangle, 0.0, writes), 0.75 / 40, 1e-15);
-  EXPECT_NEAR(control.propose(falling, 0.0, writes), 0.05, 1e-15);  // without triangles
-}
-
-TEST(TimeStepControl, MinAreaRatioIsReadAndChecked) {
-  const auto read = [](const std::string& text) {
-    return PfemSolutionControls::read(Dictionary::fromString(text, "pfemSolution"));
-  };
-  EXPECT_EQ(read("").timeStepping.minAreaRatio, 0.25);
-  EXPECT_EQ(read("timeStepping { minAreaRatio 0; }").timeStepping.minAreaRatio, 0.0);
-  try {
-    read("timeStepping { minAreaRatio 1; }");
-    FAIL() << "minAreaRatio 1 accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("timeStepping/minAreaRatio"), std::string::npos)
-        << e.what();
   }
 }

@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
     while (state.time < control.endTime * (1 - 1e-12)) {
       std::string remeshReason = remeshNow ? nextRemeshReason : "";
       if (remeshNow) remesh();
-      double dt = timeStep.propose(state.nodes, state.triangles, state.time, writes);
+      double dt = timeStep.propose(state.nodes, state.time, writes);
       const double courantStep = timeStep.unclipped();
       std::vector<double> startVolumes = materialAreas(state.nodes, state.triangles);
       StepReport report;
