@@ -18,10 +18,11 @@ endTime=0.2
 
 usage() {
   cat <<EOF
-Usage: benchmarks/damBreak/run.sh [-fine] [-keep] [-help]
+Usage: benchmarks/damBreak/run.sh [-fine] [-repeat N] [-keep] [-help]
 
-  -fine   also run a/64 (8192 particles, 4 times a/32's, and more steps: much longer)
-  -keep   keep the temporary case folders (their path is printed)
+  -fine      also run a/64 (8192 particles, 4 times a/32's, and more steps: much longer)
+  -repeat N  run the solver N times per spacing and report the shortest wall time (3)
+  -keep      keep the temporary case folders (their path is printed)
   -help   print this and exit
 
 Runs tutorials/damBreak at spacings a/8, a/16, a/32 (a = $a m) to t = $endTime s with the
@@ -32,10 +33,18 @@ EOF
 
 levels=(8 16 32)
 keep=no
-for argument in "$@"; do
+repeat=3
+arguments=("$@")
+for ((k = 0; k < ${#arguments[@]}; ++k)); do
+  argument=${arguments[k]}
   case "$argument" in
     -fine) levels+=(64) ;;
     -keep) keep=yes ;;
+    -repeat)
+      repeat=${arguments[k + 1]:-}
+      ((k += 1))
+      [[ "$repeat" =~ ^[1-9][0-9]*$ ]] || { echo "run.sh: -repeat needs a whole number >= 1" >&2; exit 1; }
+      ;;
     -help | --help | -h) usage; exit 0 ;;
     *) echo "run.sh: unknown option '$argument'" >&2; usage >&2; exit 1 ;;
   esac
@@ -85,6 +94,7 @@ for level in "${levels[@]}"; do
     "$repo/tutorials/damBreak/martinMoyce1952_front.csv" "$case/"
   setEntry "$case/system/blockPfemMeshDict" spacing "$spacing"
   setEntry "$case/system/controlDict" endTime "$endTime"
+  setEntry "$case/system/controlDict" startFrom startTime  # each repeat from 0/
   # compareFront needs the tutorial's frontPosition function `front`; add it to the copy
   # if the tutorial does not have one (yet).
   if ! grep -q frontPosition "$case/system/controlDict"; then
@@ -104,17 +114,25 @@ for level in "${levels[@]}"; do
   # "Nodes: 241 (113 wall nodes, 128 particles), ..."
   particles=$(firstMatch "$case/log.blockPfemMesh" '^Nodes: [0-9]+ \([0-9]+ wall nodes, ([0-9]+) particles\).*')
 
-  # The whole process: start-up, reading, every step, every write.
-  start=$(date +%s.%N)
+  # The whole process: start-up, reading, every step, every write; the shortest of
+  # $repeat runs (the solver is deterministic: every run computes the same thing, and the
+  # shortest is the one the machine's other work disturbed least).
+  wall=""
   status=0
-  "$bin/pfemFoamLikeSolver" -case "$case" >"$case/log.pfemFoamLikeSolver" 2>&1 || status=$?
-  end=$(date +%s.%N)
+  for ((run = 0; run < repeat; ++run)); do
+    start=$(date +%s.%N)
+    "$bin/pfemFoamLikeSolver" -case "$case" -overwrite >"$case/log.pfemFoamLikeSolver" 2>&1 ||
+      status=$?
+    end=$(date +%s.%N)
+    ((status == 0)) || break
+    wall=$(awk -v s="$start" -v e="$end" -v w="$wall" \
+      'BEGIN { t = e - s; if (w == "" || t < w) w = t; printf "%.3f", w }')
+  done
   if ((status != 0)); then
     fail "pfemFoamLikeSolver failed (exit status $status) at a/$level; the end of its log:"
     tail -n 5 "$case/log.pfemFoamLikeSolver" >&2
     continue
   fi
-  wall=$(awk -v s="$start" -v e="$end" 'BEGIN { printf "%.3f", e - s }')
 
   log="$case/log.pfemFoamLikeSolver"
   steps=$(firstMatch "$log" '^End of run at t = .* after ([0-9]+) steps.*')

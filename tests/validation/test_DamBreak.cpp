@@ -12,9 +12,10 @@ using pfem::test::CaseRunner;
 
 // The front is that of the main body (spray that lands ahead is left out, see
 // post/FrontPosition.hpp) and the volume correction is on, as in the tutorial. Measured at
-// a/16: 1.85% after dT = 0.245, max drift 0.21%. The run is chaotic (spray, remeshing
-// events): small changes of the set-up move the front error by about 1.5% either way,
-// hence a tolerance at the 4% rather than at the measured value.
+// a/16 (commit 0fbf96e): 2.20% after dT = 0.226, max drift 0.36%. The run is chaotic
+// (spray, remeshing at the tip): small changes of the set-up give 0.7-3.2% and 0.3-0.6%
+// (benchmarks/damBreak/scatter.sh), hence the tolerances rather than the
+// measured values.
 TEST(DamBreak, FrontFollowsMartinMoyceAndVolumeIsKept) {
   CaseRunner c("damBreak");
   ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
