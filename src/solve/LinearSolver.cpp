@@ -1,11 +1,13 @@
 #include "solve/LinearSolver.hpp"
 
+#include <amd.h>
 #include <klu.h>
 #include <umfpack.h>
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -196,25 +198,94 @@ class KluSolver final : public LinearSolver {
   int n_ = 0;
 };
 
-// Eigen SimplicialLDLT (AMD ordering) for the symmetric step system (includeInertia no,
-// divergence at the end of the step): lumped mass and viscosity (positive definite) on the
-// velocities, -tau times a Laplacian (negative definite, with p = 0 on the free surface) on
-// the pressures. Such a symmetric quasi-definite matrix has an LDL^T factorization for every
-// symmetric ordering, with the sign of each pivot that of its block (Vanderbei, SIAM J.
-// Optim. 5, 1995), so no pivoting is needed. A pivot whose sign or size says otherwise (a
-// pressure island with no free-surface node, a matrix that is not quasi-definite) hands the
-// matrix to KLU, which pivots. Only the lower triangle is read: StepSettings allows this
-// solver only where the matrix is symmetric.
+// The symmetric permutation B = P A P^T of a matrix with a symmetric pattern, ordered by
+// SuiteSparse AMD. B is built once per pattern, with sorted rows; gather() then copies the
+// values of A into it at each factorization. Eigen's own AMD path (SimplicialLDLT with
+// AMDOrdering) symmetrized and permuted the whole matrix at every analysis and permuted it
+// again at every factorization: 14% of a damBreak a/16 run. (AMD on the node graph, a ninth
+// of this one, was tried: its fill made factorizations 7% (a/16) to 35% (a/32) dearer.)
+class AmdPermutation {
+ public:
+  void analyze(const SparseMatrix& A) {
+    const int n = static_cast<int>(A.cols());
+    const int* Ap = A.outerIndexPtr();
+    const int* Ai = A.innerIndexPtr();
+    // AMD on the whole pattern (it is symmetric, with sorted rows, as amd_order wants).
+    order_.resize(n);  // new index k <- old index order_[k]
+    inverse_.resize(n);
+    if (n > 0 && amd_order(n, Ap, Ai, order_.data(), nullptr, nullptr) < AMD_OK)
+      throw std::runtime_error("LinearSolver: AMD ordering failed");
+    for (int k = 0; k < n; ++k) inverse_[order_[k]] = k;
+
+    // B's pattern with sorted rows: count the entries of each new row, then fill the new
+    // columns in order of their new rows (a transposition by counting, twice over).
+    const int nonZeros = Ap[n];
+    std::vector<int> rowStart(n + 1, 0);
+    for (int c = 0; c < n; ++c)
+      for (int q = Ap[c]; q < Ap[c + 1]; ++q) ++rowStart[inverse_[Ai[q]] + 1];
+    for (int r = 0; r < n; ++r) rowStart[r + 1] += rowStart[r];
+    // By new rows: (new column, value index), new columns ascending within a row.
+    std::vector<int> byRowColumn(nonZeros), byRowValue(nonZeros),
+        fill(rowStart.begin(), rowStart.end() - 1);
+    for (int j = 0; j < n; ++j) {
+      const int c = order_[j];
+      for (int q = Ap[c]; q < Ap[c + 1]; ++q) {
+        const int r = inverse_[Ai[q]];
+        byRowColumn[fill[r]] = j;
+        byRowValue[fill[r]++] = q;
+      }
+    }
+    // The pattern is symmetric: row r of B lists the rows of column r, ascending.
+    permuted_.resize(n, n);
+    permuted_.resizeNonZeros(nonZeros);
+    std::copy(rowStart.begin(), rowStart.end(), permuted_.outerIndexPtr());
+    std::copy(byRowColumn.begin(), byRowColumn.end(), permuted_.innerIndexPtr());
+    // B(j, r) = A(order_[j], order_[r]), stored at entry (j, r) of column r; the value found
+    // by rows is A(order_[r], order_[j]), equal for the symmetric matrices this is for.
+    gather_ = std::move(byRowValue);
+  }
+  const SparseMatrix& gather(const SparseMatrix& A) {
+    const double* from = A.valuePtr();
+    double* to = permuted_.valuePtr();
+    for (std::size_t q = 0; q < gather_.size(); ++q) to[q] = from[gather_[q]];
+    return permuted_;
+  }
+  void toPermuted(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& Pb) const {
+    Pb.resize(b.size());
+    for (Eigen::Index k = 0; k < b.size(); ++k) Pb[k] = b[order_[k]];
+  }
+  void fromPermuted(const Eigen::VectorXd& y, Eigen::VectorXd& x) const {
+    x.resize(y.size());
+    for (Eigen::Index k = 0; k < y.size(); ++k) x[order_[k]] = y[k];
+  }
+
+ private:
+  std::vector<int> order_, inverse_, gather_;
+  SparseMatrix permuted_;
+};
+
+// Eigen SimplicialLDLT for the symmetric step system (includeInertia no, divergence at the
+// end of the step) on the matrix permuted by AmdPermutation: lumped mass and
+// viscosity (positive definite) on the velocities, -tau times a Laplacian (negative
+// definite, with p = 0 on the free surface) on the pressures. Such a symmetric
+// quasi-definite matrix has an LDL^T factorization for every symmetric ordering, with the
+// sign of each pivot that of its block (Vanderbei, SIAM J. Optim. 5, 1995), so no pivoting
+// is needed. A pivot whose sign or size says otherwise (a pressure island with no
+// free-surface node, a matrix that is not quasi-definite) hands the matrix to KLU, which
+// pivots. Only the upper triangle is read: StepSettings allows this solver only where the
+// matrix is symmetric.
 class LdltSolver final : public LinearSolver {
  public:
   void analyzePattern(const SparseMatrix& matrix) override {
     requireCompressedSquare(matrix);
-    ldlt_.analyzePattern(matrix);
+    ordering_.analyze(matrix);
+    ldlt_.analyzePattern(ordering_.gather(matrix));
     fallbackAnalysed_ = false;
   }
   bool factorize(const SparseMatrix& matrix) override {
-    ldlt_.factorize(matrix);
-    if (ldlt_.info() == Eigen::Success && pivotsAgreeWithBlocks(matrix)) {
+    const SparseMatrix& permuted = ordering_.gather(matrix);
+    ldlt_.factorize(permuted);
+    if (ldlt_.info() == Eigen::Success && pivotsAgreeWithBlocks(permuted)) {
       usingFallback_ = false;
       return true;
     }
@@ -229,27 +300,31 @@ class LdltSolver final : public LinearSolver {
     return usingFallback_;
   }
   void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
-    if (usingFallback_)
+    if (usingFallback_) {
       fallback_->solve(b, x);
-    else
-      x = ldlt_.solve(b);
+      return;
+    }
+    ordering_.toPermuted(b, work_);
+    solution_ = ldlt_.solve(work_);
+    ordering_.fromPermuted(solution_, x);
   }
   LinearSolverType type() const override { return LinearSolverType::ldlt; }
   long fallbacks() const override { return fallbacks_; }
 
  private:
-  // D_k has the sign of the permuted diagonal entry A_kk and is not negligible against it.
-  bool pivotsAgreeWithBlocks(const SparseMatrix& matrix) {
-    diagonal_ = ldlt_.permutationP() * matrix.diagonal();
+  // D_k has the sign of the diagonal entry B_kk and is not negligible against it.
+  bool pivotsAgreeWithBlocks(const SparseMatrix& permuted) {
     const auto& pivots = ldlt_.vectorD();
-    for (Eigen::Index k = 0; k < pivots.size(); ++k)
-      if (!(pivots[k] * diagonal_[k] > 0) ||
-          !(std::abs(pivots[k]) > 1e-12 * std::abs(diagonal_[k])))
+    for (Eigen::Index k = 0; k < pivots.size(); ++k) {
+      const double diagonal = permuted.coeff(k, k);
+      if (!(pivots[k] * diagonal > 0) || !(std::abs(pivots[k]) > 1e-12 * std::abs(diagonal)))
         return false;
+    }
     return true;
   }
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
-  Eigen::VectorXd diagonal_;
+  AmdPermutation ordering_;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
+  Eigen::VectorXd work_, solution_;
   std::unique_ptr<KluSolver> fallback_;
   bool fallbackAnalysed_ = false, usingFallback_ = false;
   long fallbacks_ = 0;
