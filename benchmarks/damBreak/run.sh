@@ -21,7 +21,7 @@ usage() {
 Usage: benchmarks/damBreak/run.sh [-fine] [-repeat N] [-keep] [-help]
 
   -fine      also run a/64 (8192 particles, 4 times a/32's, and more steps: much longer)
-  -repeat N  run the solver N times per spacing and report the shortest wall time (3)
+  -repeat N  run the solver N times per spacing and report the shortest wall time (5)
   -keep      keep the temporary case folders (their path is printed)
   -help   print this and exit
 
@@ -33,7 +33,7 @@ EOF
 
 levels=(8 16 32)
 keep=no
-repeat=3
+repeat=5
 arguments=("$@")
 for ((k = 0; k < ${#arguments[@]}; ++k)); do
   argument=${arguments[k]}

@@ -9,6 +9,8 @@
 #include <CGAL/hilbert_sort.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace pfem {
@@ -38,7 +40,16 @@ struct IndexToPoint {
 
 }  // namespace
 
-MeshingStatistics AlphaShapeMesher::mesh(Nodes& nodes, std::vector<Triangle>& triangles) const {
+struct AlphaShapeMesher::Triangulation {
+  Delaunay delaunay;
+  std::size_t nodeCount = 0;  // the nodes it holds: 0 .. nodeCount-1
+};
+
+AlphaShapeMesher::AlphaShapeMesher(double alpha)
+    : alpha_(alpha), delaunay_(std::make_unique<Triangulation>()) {}
+AlphaShapeMesher::~AlphaShapeMesher() = default;
+
+MeshingStatistics AlphaShapeMesher::mesh(Nodes& nodes, std::vector<Triangle>& triangles) {
   const std::size_t n = nodes.size();
   std::vector<std::pair<Point, int>> input;
   input.reserve(n);
@@ -48,9 +59,34 @@ MeshingStatistics AlphaShapeMesher::mesh(Nodes& nodes, std::vector<Triangle>& tr
   // Range insertion sorts the points along a space-filling curve first (DESIGN.md
   // section 7), which makes each point location walk short. Of two identical points only
   // one is inserted; the other ends in no triangle and is flagged isolated.
-  Delaunay delaunay;
-  delaunay.insert(input.begin(), input.end());
-  std::vector<std::pair<Point, int>>().swap(input);
+  delaunay_->delaunay.clear();
+  delaunay_->delaunay.insert(input.begin(), input.end());
+  delaunay_->nodeCount = n;
+  return extract(nodes, triangles);
+}
+
+MeshingStatistics AlphaShapeMesher::addNodes(Nodes& nodes, std::size_t firstNew,
+                                             std::vector<Triangle>& triangles) {
+  if (firstNew != delaunay_->nodeCount || firstNew > nodes.size())
+    throw std::logic_error("AlphaShapeMesher::addNodes: the nodes before " +
+                           std::to_string(firstNew) + " are not those of the last mesh (" +
+                           std::to_string(delaunay_->nodeCount) + " nodes)");
+  Delaunay& delaunay = delaunay_->delaunay;
+  Delaunay::Face_handle hint;
+  for (std::size_t i = firstNew; i < nodes.size(); ++i) {
+    // An added node lies between mesh nodes: start the point location at the last one.
+    const std::size_t before = delaunay.number_of_vertices();
+    const auto vertex = delaunay.insert(Point(nodes.x[i].x(), nodes.x[i].y()), hint);
+    if (delaunay.number_of_vertices() > before) vertex->info() = int(i);  // else a duplicate
+    hint = vertex->face();
+  }
+  delaunay_->nodeCount = nodes.size();
+  return extract(nodes, triangles);
+}
+
+MeshingStatistics AlphaShapeMesher::extract(Nodes& nodes, std::vector<Triangle>& triangles) {
+  const std::size_t n = nodes.size();
+  Delaunay& delaunay = delaunay_->delaunay;
 
   // A square of three wall nodes and a particle (a lattice in a tank's corner) is
   // cocircular, and the Delaunay triangulation may split it either way. Split along the
@@ -70,8 +106,7 @@ MeshingStatistics AlphaShapeMesher::mesh(Nodes& nodes, std::vector<Triangle>& tr
         const auto opposite = neighbour->vertex(neighbour->index(face));
         if (nodes.isWall(opposite->info())) continue;
         // On the circle up to round-off (particles at rest still move by 1e-17 m).
-        const Point centre = CGAL::circumcenter(face->vertex(0)->point(),
-                                                face->vertex(1)->point(),
+        const Point centre = CGAL::circumcenter(face->vertex(0)->point(), face->vertex(1)->point(),
                                                 face->vertex(2)->point());
         const double radius = std::sqrt(CGAL::squared_distance(centre, face->vertex(0)->point()));
         const double distance = std::sqrt(CGAL::squared_distance(centre, opposite->point()));

@@ -2,6 +2,7 @@
 // The PFEM mesh (DESIGN.md section 5, step 1): CGAL Delaunay triangulation of all nodes
 // (particles and wall nodes), filtered by the alpha-shape test. The only CGAL user; no
 // CGAL type appears in this header.
+#include <memory>
 #include <vector>
 
 #include "core/CaseState.hpp"
@@ -19,18 +20,29 @@ class AlphaShapeMesher {
  public:
   // alpha: a triangle is kept when its circumradius < alpha * h, h the mean spacing of
   // its three nodes (DESIGN: alpha ~ 1.2-1.4).
-  explicit AlphaShapeMesher(double alpha) : alpha_(alpha) {}
+  explicit AlphaShapeMesher(double alpha);
+  ~AlphaShapeMesher();
+  AlphaShapeMesher(const AlphaShapeMesher&) = delete;
+  AlphaShapeMesher& operator=(const AlphaShapeMesher&) = delete;
 
   // Triangulates nodes.x; keeps the triangles that pass the alpha test and are not made
   // of wall nodes only; orients them counter-clockwise; drops wall-corner triangles
   // (dropWallCornerTriangles). Then sets the freeSurface,
   // isolated and interface flags of the particles (see setBoundaryFlags).
-  MeshingStatistics mesh(Nodes& nodes, std::vector<Triangle>& triangles) const;
+  MeshingStatistics mesh(Nodes& nodes, std::vector<Triangle>& triangles);
+
+  // The same for the nodes after nodes appended since the last mesh() (the others neither
+  // moved nor renumbered since): they are inserted into the kept Delaunay triangulation,
+  // which is then the triangulation of all nodes, instead of triangulating all again.
+  MeshingStatistics addNodes(Nodes& nodes, std::size_t firstNew, std::vector<Triangle>& triangles);
 
   double alpha() const { return alpha_; }
 
  private:
+  MeshingStatistics extract(Nodes& nodes, std::vector<Triangle>& triangles);
   double alpha_;
+  struct Triangulation;
+  std::unique_ptr<Triangulation> delaunay_;
 };
 
 // Flags from a given mesh, without CGAL: a particle is freeSurface if it lies on an edge
@@ -41,11 +53,11 @@ void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles);
 // Drops the triangles made of two wall nodes and one free-surface particle that reach
 // past the free surface along the wall: the particle shares neither wall node with another
 // triangle (it grazes the wall, like a front's tip), or it shares one (the inner one) and
-// lies level with it, not with the other (outer) one. Such a triangle is air between a wall and a free surface that meets it (above the
-// waterline in a corner, beyond the toe of a column on the bed): its free edge would
-// carry a non-zero pressure (the pressure is linear in it, p = 0 at the particle only), a
-// spurious traction that sets water at rest in motion. Where the particle is level with
-// the outer node the triangle is the fluid's own corner and stays. Sets the flags again;
+// lies level with it, not with the other (outer) one. Such a triangle is air between a wall and a
+// free surface that meets it (above the waterline in a corner, beyond the toe of a column on the
+// bed): its free edge would carry a non-zero pressure (the pressure is linear in it, p = 0 at the
+// particle only), a spurious traction that sets water at rest in motion. Where the particle is
+// level with the outer node the triangle is the fluid's own corner and stays. Sets the flags again;
 // returns how many were dropped.
 std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangles);
 

@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <random>
 #include <set>
+#include <stdexcept>
 
 #include "mesh/AlphaShapeMesher.hpp"
 
@@ -269,4 +271,45 @@ TEST(AlphaShapeMesher, WallCornerAboveTheSurfaceIsDroppedAndTheFluidKept) {
   for (const Triangle& t : triangles) area += signedTriangleArea(nodes, t);
   EXPECT_NEAR(area, 1.0, 1e-15);
   EXPECT_TRUE(nodes.flags[4] & NodeFlag::freeSurface);
+}
+
+namespace {
+// Each triangle as its sorted node indices, for comparing meshes in any order.
+std::set<std::array<int, 3>> triangleSet(const std::vector<Triangle>& triangles) {
+  std::set<std::array<int, 3>> set;
+  for (Triangle t : triangles) {
+    std::sort(t.begin(), t.end());
+    set.insert(t);
+  }
+  return set;
+}
+}  // namespace
+
+// Nodes added after a mesh() go into the kept Delaunay triangulation: the result is the
+// mesh of all nodes, as mesh() makes it from scratch, with the same flags.
+TEST(AlphaShapeMesher, AddedNodesGiveTheMeshOfAllNodes) {
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  const double h = 0.1;
+  Nodes nodes;
+  for (int i = 0; i <= 10; ++i) addWallNode(nodes, {i * h, 0.0}, h);
+  for (int j = 1; j <= 6; ++j)
+    for (int i = 0; i <= 10; ++i)
+      addParticle(nodes, {(i + jitter(random)) * h, (j + jitter(random)) * h}, h);
+  AlphaShapeMesher incremental(1.3);
+  std::vector<Triangle> triangles;
+  incremental.mesh(nodes, triangles);
+  const std::size_t first = nodes.size();
+  for (int k = 0; k < 12; ++k)  // among the others, and one above the top row
+    addParticle(nodes, {(0.5 + 0.8 * k) * h, (1.5 + (k % 6)) * h}, h);
+  const MeshingStatistics added = incremental.addNodes(nodes, first, triangles);
+  Nodes fresh = nodes;
+  std::vector<Triangle> reference;
+  const MeshingStatistics whole = AlphaShapeMesher(1.3).mesh(fresh, reference);
+  EXPECT_EQ(triangleSet(triangles), triangleSet(reference));
+  EXPECT_EQ(nodes.flags, fresh.flags);
+  EXPECT_EQ(added.delaunayTriangles, whole.delaunayTriangles);
+  EXPECT_EQ(added.freeSurfaceNodes, whole.freeSurfaceNodes);
+  // Nodes that the last mesh did not hold are refused, not silently mis-meshed.
+  EXPECT_THROW(incremental.addNodes(nodes, first, triangles), std::logic_error);
 }

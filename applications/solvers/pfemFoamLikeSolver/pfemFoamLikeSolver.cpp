@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     protectLaterResults(caseDir, state.time, startName, args.flag("overwrite"));
 
     PfemStepSolver stepSolver(stepSettings, transport);
-    const AlphaShapeMesher mesher(controls.remeshing.alpha);
+    AlphaShapeMesher mesher(controls.remeshing.alpha);
     RemeshCriterion remeshCriterion(controls.remeshing);
     ParticleMotion motion(state, controls.wallClearance, controls.domain);
     WriteSchedule writes(control, state.time, state.timeIndex);
@@ -144,7 +144,8 @@ int main(int argc, char** argv) {
     long steps = 0, remeshes = 0, iterations = 0, retries = 0, factorizations = 0;
     std::size_t removed = 0, wallCorrections = 0, merged = 0, inserted = 0;
     bool connectivityChanged = true;
-    // Merge close particles, triangulate, add particles on long edges, triangulate again.
+    // Merge close particles, triangulate, add particles on long edges (into the same
+    // triangulation).
     auto remesh = [&] {
       Stopwatch clock;
       const std::vector<double> before = materialAreas(state.nodes, state.triangles);
@@ -154,11 +155,12 @@ int main(int argc, char** argv) {
       removed += spacing.removedAtWalls;
       reorderNodes(state, spatialOrder(state.nodes.x));
       mesher.mesh(state.nodes, state.triangles);
+      const std::size_t meshedNodes = state.nodes.size();
       if (const std::size_t added =
               insertParticlesOnLongEdges(state, controls.remeshing.maxEdgeLength)) {
         inserted += added;
-        reorderNodes(state, spatialOrder(state.nodes.x));
-        mesher.mesh(state.nodes, state.triangles);
+        mesher.addNodes(state.nodes, meshedNodes, state.triangles);
+        reorderNodes(state, spatialOrder(state.nodes.x));  // the added nodes among the others
       }
       remeshCriterion.meshChanged(state.nodes, state.triangles);
       // What remeshing itself adds or removes, apart from what the steps do.
