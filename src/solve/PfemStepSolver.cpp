@@ -309,6 +309,18 @@ PfemStepSolver::~PfemStepSolver() = default;
 
 const StepSettings& PfemStepSolver::settings() const { return impl_->settings; }
 
+void PfemStepSolver::startAfresh() {
+  Impl& m = *impl_;
+  m.lastDt = 0.0;  // no history to extrapolate from
+  // A new linear solver, analysed again: KLU, say, would otherwise refactorize with the
+  // pivots of an earlier matrix where a new solver pivots afresh.
+  m.linearSolver = makeLinearSolver(m.settings.linearSolver);
+  m.needsAnalysis = true;
+  m.haveFactorization = false;
+  m.refactorizeNextStep = false;
+  m.factorizedDt = 0.0;
+}
+
 void PfemStepSolver::setDilationRates(const std::vector<double>& ratePerMaterial) {
   impl_->dilationRates = ratePerMaterial;
 }

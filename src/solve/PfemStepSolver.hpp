@@ -62,6 +62,11 @@ class PfemStepSolver {
   // the mean over its particles. Empty (the default) or all zero: div u = 0.
   void setDilationRates(const std::vector<double>& ratePerMaterial);
 
+  // The next solve() starts as a new solver on the same mesh would: from (u^n, p^n), not
+  // an extrapolated guess, and with a fresh factorization. A run restarted from a time
+  // folder then repeats the straight run that called this after writing the folder.
+  void startAfresh();
+
   const StepSettings& settings() const;
 
  private:

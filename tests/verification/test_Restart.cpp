@@ -2,11 +2,11 @@
 // a straight run, to round-off; a run killed with SIGKILL leaves only complete time
 // folders and restarts from the last of them.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <csignal>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 #include "io/CaseFiles.hpp"
 #include "io/TimeNames.hpp"
@@ -36,27 +36,46 @@ double largestDifference(const CaseState& a, const CaseState& b) {
   return d;
 }
 
-CaseState finalState(const CaseRunner& c) { return readTimeFolder(listTimeFolders(c.dir()).back().path); }
+CaseState finalState(const CaseRunner& c) {
+  return readTimeFolder(listTimeFolders(c.dir()).back().path);
+}
+}  // namespace
+
+namespace {
+// Runs the coarse dam break straight to 0.1 and in two legs (to 0.04, then on to 0.1) with
+// `extra` appended to system/pfemSolution; the largest difference of the end states.
+double restartDifference(const std::string& extra, const std::string& tag) {
+  CaseRunner straight("damBreak", "-straight" + tag);
+  coarseDamBreak(straight, "0.1");
+  CaseRunner restarted("damBreak", "-restarted" + tag);
+  coarseDamBreak(restarted, "0.04");
+  for (CaseRunner* c : {&straight, &restarted})
+    CaseRunner::write(c->dir() / "system/pfemSolution",
+                      CaseRunner::read(c->dir() / "system/pfemSolution") + "\n" + extra + "\n");
+  EXPECT_EQ(straight.run("blockPfemMesh").exitStatus, 0);
+  const auto s = straight.run("pfemFoamLikeSolver");
+  EXPECT_EQ(s.exitStatus, 0) << s.output;
+  EXPECT_EQ(restarted.run("blockPfemMesh").exitStatus, 0);
+  EXPECT_EQ(restarted.run("pfemFoamLikeSolver").exitStatus, 0);
+  restarted.setEntry("system/controlDict", "endTime", "0.1");
+  const auto r = restarted.run("pfemFoamLikeSolver");
+  EXPECT_EQ(r.exitStatus, 0) << r.output;
+  const CaseState a = finalState(straight), b = finalState(restarted);
+  EXPECT_DOUBLE_EQ(a.time, 0.1);
+  return largestDifference(a, b);
+}
 }  // namespace
 
 TEST(Restart, RestartAtAWriteTimeEqualsAStraightRun) {
-  CaseRunner straight("damBreak", "-straight");
-  coarseDamBreak(straight, "0.1");
-  ASSERT_EQ(straight.run("blockPfemMesh").exitStatus, 0);
-  const auto s = straight.run("pfemFoamLikeSolver");
-  ASSERT_EQ(s.exitStatus, 0) << s.output;
+  EXPECT_LE(restartDifference("", ""), 1e-12);
+}
 
-  CaseRunner restarted("damBreak", "-restarted");
-  coarseDamBreak(restarted, "0.04");
-  ASSERT_EQ(restarted.run("blockPfemMesh").exitStatus, 0);
-  ASSERT_EQ(restarted.run("pfemFoamLikeSolver").exitStatus, 0);
-  restarted.setEntry("system/controlDict", "endTime", "0.1");
-  const auto r = restarted.run("pfemFoamLikeSolver");
-  ASSERT_EQ(r.exitStatus, 0) << r.output;
-
-  const CaseState a = finalState(straight), b = finalState(restarted);
-  EXPECT_DOUBLE_EQ(a.time, 0.1);
-  EXPECT_LE(largestDifference(a, b), 1e-12);
+// The unsymmetric system with KLU (the other factorization path, which keeps its pivots
+// from one factorization to the next) restarts exactly too.
+TEST(Restart, RestartEqualsAStraightRunWithKluToo) {
+  EXPECT_LE(
+      restartDifference("stabilization { includeInertia yes; }\nlinear { solver klu; }", "-klu"),
+      1e-12);
 }
 
 TEST(Restart, KilledRunLeavesCompleteFoldersAndRestarts) {

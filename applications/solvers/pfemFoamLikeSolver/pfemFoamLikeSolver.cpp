@@ -235,7 +235,7 @@ int main(int argc, char** argv) {
         writeNow(split);
         // The step solver starts afresh, as it does in a run restarted from this folder (no
         // extrapolated guess, a new factorization): both then continue alike.
-        connectivityChanged = true;
+        stepSolver.startAfresh();
       }
 
       const double elapsed = wall.seconds();
