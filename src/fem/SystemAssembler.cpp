@@ -10,24 +10,39 @@ void SystemAssembler::buildPattern(const DofNumbering& dofs,
   const std::size_t nodeCount = dofs.nodeCount();
   elements_ = triangles;
 
-  // Neighbours of each node (itself included), sorted, in compressed rows.
-  std::vector<int> start(nodeCount + 1, 0);
+  // The triangles of each node, as element * nodesPerElement + local index.
+  std::vector<int> incidentStart(nodeCount + 1, 0), incident(nodesPerElement * triangles.size());
   for (const Triangle& t : triangles)
-    for (int a : t) start[a + 1] += nodesPerElement;
-  for (std::size_t n = 0; n < nodeCount; ++n) start[n + 1] += start[n];
-  std::vector<int> neighbours(start[nodeCount]);
+    for (int a : t) ++incidentStart[a + 1];
+  for (std::size_t n = 0; n < nodeCount; ++n) incidentStart[n + 1] += incidentStart[n];
   {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (const Triangle& t : triangles)
-      for (int a : t)
-        for (int b : t) neighbours[fill[a]++] = b;
+    std::vector<int> fill(incidentStart.begin(), incidentStart.end() - 1);
+    for (std::size_t e = 0; e < triangles.size(); ++e)
+      for (int b = 0; b < nodesPerElement; ++b)
+        incident[fill[triangles[e][b]]++] = static_cast<int>(e) * nodesPerElement + b;
   }
+
+  // Neighbours of each node (itself included), sorted, in compressed rows: each taken once
+  // (a stamp per node), then the short list sorted.
+  std::vector<int> start(nodeCount + 1, 0);
+  for (std::size_t n = 0; n < nodeCount; ++n)
+    start[n + 1] = start[n] + nodesPerElement * (incidentStart[n + 1] - incidentStart[n]);
+  std::vector<int> neighbours(start[nodeCount]);
   std::vector<int> count(nodeCount, 0);  // distinct neighbours
-  for (std::size_t n = 0; n < nodeCount; ++n) {
-    auto first = neighbours.begin() + start[n];
-    auto last = neighbours.begin() + start[n + 1];
-    std::sort(first, last);
-    count[n] = static_cast<int>(std::unique(first, last) - first);
+  {
+    std::vector<int> stamp(nodeCount, -1);
+    for (std::size_t n = 0; n < nodeCount; ++n) {
+      int* list = neighbours.data() + start[n];
+      int length = 0;
+      for (int q = incidentStart[n]; q < incidentStart[n + 1]; ++q)
+        for (int b : triangles[incident[q] / nodesPerElement])
+          if (stamp[b] != static_cast<int>(n)) {
+            stamp[b] = static_cast<int>(n);
+            list[length++] = b;
+          }
+      std::sort(list, list + length);
+      count[n] = length;
+    }
   }
 
   auto freeCount = [&](int node) {
@@ -86,22 +101,29 @@ void SystemAssembler::buildPattern(const DofNumbering& dofs,
         const int row = dofs.dof(t[a], i);
         rows_[e][localDof(a, i)] = row >= 0 ? row : size;
       }
-    for (int b = 0; b < nodesPerElement; ++b) {
-      const int nb = t[b];
-      for (int a = 0; a < nodesPerElement; ++a) {
-        const int na = t[a];
-        const int* first = neighbours.data() + start[nb];
-        const int k = static_cast<int>(std::find(first, first + count[nb], na) - first);
-        for (int j = 0; j < dofsPerNode; ++j) {
-          const int column = dofs.dof(nb, j);
-          int rank = 0;  // free components of na before i
-          for (int i = 0; i < dofsPerNode; ++i) {
-            const int row = dofs.dof(na, i);
-            int& slot = slots_[e][localDof(a, i) + localDof(b, j) * dofsPerElement];
-            slot = (row >= 0 && column >= 0) ? outer[column] + rowsBefore[start[nb] + k] + rank
-                                             : trashSlot_;
-            rank += row >= 0;
-          }
+  }
+  // The slots, column node by column node: each neighbour's first row in the column node's
+  // columns comes from a scattered array instead of a search of the neighbour list.
+  std::vector<std::array<int, dofsPerNode>> rank(nodeCount);  // among the free components
+  for (std::size_t n = 0; n < nodeCount; ++n) {
+    int r = 0;
+    for (int i = 0; i < dofsPerNode; ++i) rank[n][i] = dofs.dof(n, i) >= 0 ? r++ : -1;
+  }
+  std::vector<int> firstRow(nodeCount, 0);  // of a neighbour in the current column node
+  for (std::size_t nb = 0; nb < nodeCount; ++nb) {
+    for (int k = 0; k < count[nb]; ++k)
+      firstRow[neighbours[start[nb] + k]] = rowsBefore[start[nb] + k];
+    for (int q = incidentStart[nb]; q < incidentStart[nb + 1]; ++q) {
+      const int e = incident[q] / nodesPerElement, b = incident[q] % nodesPerElement;
+      const Triangle& t = triangles[e];
+      for (int j = 0; j < dofsPerNode; ++j) {
+        const int column = dofs.dof(nb, j);
+        for (int a = 0; a < nodesPerElement; ++a) {
+          const int na = t[a];
+          const int base = column >= 0 ? outer[column] + firstRow[na] : 0;
+          for (int i = 0; i < dofsPerNode; ++i)
+            slots_[e][localDof(a, i) + localDof(b, j) * dofsPerElement] =
+                (column >= 0 && rank[na][i] >= 0) ? base + rank[na][i] : trashSlot_;
         }
       }
     }

@@ -51,4 +51,8 @@ done
 [[ -f "$caseDir/damBreak.pvd" ]] || fail "blockPfemMesh wrote no damBreak.pvd"
 
 png="$work/damBreak.png"
-xvfb-run -a -s "-screen 0 1280x1024x24" "$pvpython" "$here/paraviewSmoke.py" "$caseDir" "$png"
+# -a takes the first free display from -n on; starting the search at a random number keeps
+# clear of an X server of an earlier run that is still shutting down (its lock file gone,
+# its socket not yet), which made the test fail once in a while when run back to back.
+xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x1024x24" \
+  "$pvpython" "$here/paraviewSmoke.py" "$caseDir" "$png"
