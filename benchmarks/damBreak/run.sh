@@ -83,6 +83,22 @@ fail() {
   failures+=("$*")
 }
 
+# How fast the host is now: the shortest of 3 runs of a fixed awk loop, before and after the
+# runs (on a shared host the same binary's times move by 20-30% from one minute to the next;
+# the loop moves with them, 0.16-0.17 s when the 2-core machine of these notes is quiet).
+hostCheck() {
+  local best=""
+  for _ in 1 2 3; do
+    local start end
+    start=$(date +%s.%N)
+    awk 'BEGIN { for (i = 0; i < 1e7; i++) s += i }'
+    end=$(date +%s.%N)
+    best=$(awk -v s="$start" -v e="$end" -v b="$best" 'BEGIN { t = e - s; if (b == "" || t < b) b = t; printf "%.3f", b }')
+  done
+  echo "$best"
+}
+hostBefore=$(hostCheck)
+
 # One row per run, tab-separated, for the table and the plot.
 data="$work/results.tsv"
 : >"$data"
@@ -215,6 +231,8 @@ results="$here/results.md"
   echo "columns mean."
   echo
   echo "- machine: $(nproc) cores (nproc), CPU: ${cpu:-unknown} (/proc/cpuinfo)"
+  echo "- host speed: a fixed awk loop (1e7 additions) took $hostBefore s before the runs and" \
+    "$(hostCheck) s after (0.16-0.17 s on a quiet host; wall times scale with it)"
   echo "- source: commit $commit; applications: $bin"
   echo "- case: tutorials/damBreak to t = $endTime s (T = 3.7), a = $a m"
   echo
