@@ -56,8 +56,9 @@ struct PfemStepSolver::Impl {
 
   // The last converged step on this connectivity, per node, for extrapolating the initial
   // guess: what this solver wrote (u^n, p^n), its change over that step, and the step's dt
-  // (0: none). Dropped at every connectivity change, so that a run restarted from a time
-  // folder (where the time loop always remeshes) repeats a straight run exactly.
+  // (0: none). Dropped at every connectivity change (carrying it over by node id gave no
+  // fewer iterations on damBreak) and by startAfresh(), so that a run restarted from a time
+  // folder repeats a straight run exactly.
   struct NodeHistory {
     std::vector<std::int64_t> id;
     std::vector<Vector> velocity, velocityChange;

@@ -51,8 +51,8 @@ class PfemStepSolver {
   // wall/free-surface flags): new numbering, sparse pattern and symbolic analysis. False
   // reuses them and only refactorizes; passing false after such a change is a logic_error.
   // A failed call leaves the solver consistent: a retry with a shorter dt may pass false.
-  // Nothing but the mesh data outlives a change of connectivity, so a run restarted from a
-  // time folder (the time loop remeshes there) repeats a straight run exactly.
+  // After a change of connectivity the next solve starts from (u^n, p^n) with a fresh
+  // factorization; startAfresh() gives that start on an unchanged mesh (after a write).
   // bodyForce: b = g - a_ground(t), the same everywhere.
   StepReport solve(Nodes& nodes, const std::vector<Triangle>& triangles, double dt,
                    const Vector& bodyForce, bool connectivityChanged);
