@@ -40,4 +40,16 @@ void removeNodes(CaseState& state, const std::vector<bool>& keep);
 // nodes, triangles and wall segments.
 void reorderNodes(CaseState& state, const std::vector<int>& order);
 
+// Node -> triangle incidence in compressed rows: the triangles of node i are
+// incident[start[i] .. start[i+1]), in increasing order.
+void triangleIncidence(std::size_t nodeCount, const std::vector<Triangle>& triangles,
+                       std::vector<int>& start, std::vector<int>& incident);
+
+// The nodes that share a triangle with node i (i itself included), sorted, in compressed
+// rows: neighbours[start[i] .. start[i+1]), from the incidence triangleIncidence() gives.
+// A node in no triangle has none.
+void meshNeighbours(const std::vector<Triangle>& triangles, const std::vector<int>& incidentStart,
+                    const std::vector<int>& incident, std::vector<int>& start,
+                    std::vector<int>& neighbours);
+
 }  // namespace pfem

@@ -10,54 +10,25 @@ void SystemAssembler::buildPattern(const DofNumbering& dofs,
   const std::size_t nodeCount = dofs.nodeCount();
   elements_ = triangles;
 
-  // The triangles of each node, as element * nodesPerElement + local index.
-  std::vector<int> incidentStart(nodeCount + 1, 0), incident(nodesPerElement * triangles.size());
-  for (const Triangle& t : triangles)
-    for (int a : t) ++incidentStart[a + 1];
-  for (std::size_t n = 0; n < nodeCount; ++n) incidentStart[n + 1] += incidentStart[n];
-  {
-    std::vector<int> fill(incidentStart.begin(), incidentStart.end() - 1);
-    for (std::size_t e = 0; e < triangles.size(); ++e)
-      for (int b = 0; b < nodesPerElement; ++b)
-        incident[fill[triangles[e][b]]++] = static_cast<int>(e) * nodesPerElement + b;
-  }
-
-  // Neighbours of each node (itself included), sorted, in compressed rows: each taken once
-  // (a stamp per node), then the short list sorted.
-  std::vector<int> start(nodeCount + 1, 0);
+  // The triangles of each node, and each node's neighbours (itself included), sorted.
+  std::vector<int> incidentStart, incident, start, neighbours;
+  triangleIncidence(nodeCount, triangles, incidentStart, incident);
+  meshNeighbours(triangles, incidentStart, incident, start, neighbours);
+  // Each node's free components: their rank among them (-1: constrained), and how many.
+  std::vector<std::array<int, dofsPerNode>> rank(nodeCount);
+  std::vector<int> freeCount(nodeCount, 0);
   for (std::size_t n = 0; n < nodeCount; ++n)
-    start[n + 1] = start[n] + nodesPerElement * (incidentStart[n + 1] - incidentStart[n]);
-  std::vector<int> neighbours(start[nodeCount]);
-  std::vector<int> count(nodeCount, 0);  // distinct neighbours
-  {
-    std::vector<int> stamp(nodeCount, -1);
-    for (std::size_t n = 0; n < nodeCount; ++n) {
-      int* list = neighbours.data() + start[n];
-      int length = 0;
-      for (int q = incidentStart[n]; q < incidentStart[n + 1]; ++q)
-        for (int b : triangles[incident[q] / nodesPerElement])
-          if (stamp[b] != static_cast<int>(n)) {
-            stamp[b] = static_cast<int>(n);
-            list[length++] = b;
-          }
-      std::sort(list, list + length);
-      count[n] = length;
-    }
-  }
+    for (int i = 0; i < dofsPerNode; ++i) rank[n][i] = dofs.dof(n, i) >= 0 ? freeCount[n]++ : -1;
 
-  auto freeCount = [&](int node) {
-    int c = 0;
-    for (int k = 0; k < dofsPerNode; ++k) c += dofs.dof(node, k) >= 0;
-    return c;
-  };
-  // rowsBefore[start[n] + k]: rows that the neighbours before the k-th put in a column of n.
+  // rowsBefore[k], k in start[n] .. start[n+1]: rows that the neighbours of n before the
+  // k-th put in a column of n.
   std::vector<int> rowsBefore(neighbours.size());
   std::vector<int> columnLength(nodeCount, 0);
   for (std::size_t n = 0; n < nodeCount; ++n) {
     int rows = 0;
-    for (int k = 0; k < count[n]; ++k) {
-      rowsBefore[start[n] + k] = rows;
-      rows += freeCount(neighbours[start[n] + k]);
+    for (int k = start[n]; k < start[n + 1]; ++k) {
+      rowsBefore[k] = rows;
+      rows += freeCount[neighbours[k]];
     }
     columnLength[n] = rows;
   }
@@ -82,8 +53,8 @@ void SystemAssembler::buildPattern(const DofNumbering& dofs,
       const int column = dofs.dof(n, j);
       if (column < 0) continue;
       int position = outer[column];
-      for (int k = 0; k < count[n]; ++k) {
-        const int neighbour = neighbours[start[n] + k];
+      for (int k = start[n]; k < start[n + 1]; ++k) {
+        const int neighbour = neighbours[k];
         for (int i = 0; i < dofsPerNode; ++i)
           if (const int row = dofs.dof(neighbour, i); row >= 0) inner[position++] = row;
       }
@@ -104,18 +75,13 @@ void SystemAssembler::buildPattern(const DofNumbering& dofs,
   }
   // The slots, column node by column node: each neighbour's first row in the column node's
   // columns comes from a scattered array instead of a search of the neighbour list.
-  std::vector<std::array<int, dofsPerNode>> rank(nodeCount);  // among the free components
-  for (std::size_t n = 0; n < nodeCount; ++n) {
-    int r = 0;
-    for (int i = 0; i < dofsPerNode; ++i) rank[n][i] = dofs.dof(n, i) >= 0 ? r++ : -1;
-  }
   std::vector<int> firstRow(nodeCount, 0);  // of a neighbour in the current column node
   for (std::size_t nb = 0; nb < nodeCount; ++nb) {
-    for (int k = 0; k < count[nb]; ++k)
-      firstRow[neighbours[start[nb] + k]] = rowsBefore[start[nb] + k];
+    for (int k = start[nb]; k < start[nb + 1]; ++k) firstRow[neighbours[k]] = rowsBefore[k];
     for (int q = incidentStart[nb]; q < incidentStart[nb + 1]; ++q) {
-      const int e = incident[q] / nodesPerElement, b = incident[q] % nodesPerElement;
+      const int e = incident[q];
       const Triangle& t = triangles[e];
+      const int b = t[0] == int(nb) ? 0 : (t[1] == int(nb) ? 1 : 2);
       for (int j = 0; j < dofsPerNode; ++j) {
         const int column = dofs.dof(nb, j);
         for (int a = 0; a < nodesPerElement; ++a) {

@@ -7,22 +7,6 @@
 
 namespace pfem {
 
-namespace {
-// Node -> triangle incidence in compressed rows (the triangles of node i are
-// incident[start[i] .. start[i+1])): two passes over the triangles, no per-node containers.
-void triangleIncidence(std::size_t n, const std::vector<Triangle>& triangles,
-                       std::vector<int>& start, std::vector<int>& incident) {
-  start.assign(n + 1, 0);
-  for (const Triangle& t : triangles)
-    for (int v : t) ++start[v + 1];
-  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  incident.resize(start[n]);
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (int v : triangles[t]) incident[fill[v]++] = int(t);
-}
-}  // namespace
-
 void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles) {
   const std::size_t n = nodes.size();
   constexpr std::uint8_t meshFlags =

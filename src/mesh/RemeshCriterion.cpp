@@ -28,29 +28,11 @@ void RemeshCriterion::restore(const std::vector<Triangle>& triangles,
     const Triangle& t = triangles[e];
     referenceQuality_[e] = shapeQuality(x[t[0]], x[t[1]], x[t[2]]);
   }
-  // Adjacency: each node's neighbours through the triangles, as sorted unique lists.
-  const std::size_t n = x.size();
-  std::vector<int> count(n + 1, 0);
-  for (const Triangle& t : triangles)
-    for (int k = 0; k < 3; ++k) count[t[k] + 1] += 2;
-  for (std::size_t i = 1; i <= n; ++i) count[i] += count[i - 1];
-  std::vector<int> fill(count.begin(), count.end() - 1);
-  std::vector<int> all(count[n]);
-  for (const Triangle& t : triangles)
-    for (int k = 0; k < 3; ++k) {
-      all[fill[t[k]]++] = t[(k + 1) % 3];
-      all[fill[t[k]]++] = t[(k + 2) % 3];
-    }
-  neighbourStart_.assign(n + 1, 0);
-  neighbours_.clear();
-  neighbours_.reserve(all.size() / 2);
-  for (std::size_t i = 0; i < n; ++i) {
-    auto first = all.begin() + count[i], last = all.begin() + count[i + 1];
-    std::sort(first, last);
-    last = std::unique(first, last);
-    neighbours_.insert(neighbours_.end(), first, last);
-    neighbourStart_[i + 1] = int(neighbours_.size());
-  }
+  // Adjacency: each node's neighbours through the triangles (itself included: the contact
+  // test never asks for a node and itself).
+  std::vector<int> incidentStart, incident;
+  triangleIncidence(x.size(), triangles, incidentStart, incident);
+  meshNeighbours(triangles, incidentStart, incident, neighbourStart_, neighbours_);
 }
 
 bool RemeshCriterion::needsRemesh(const Nodes& nodes, const std::vector<Triangle>& triangles) {

@@ -43,7 +43,7 @@ class RemeshCriterion {
   RemeshingControls controls_;
   std::vector<double> referenceQuality_;
   std::vector<Vector> meshedPositions_;           // positions when the mesh was made
-  std::vector<int> neighbourStart_, neighbours_;  // mesh adjacency (CSR), sorted
+  std::vector<int> neighbourStart_, neighbours_;  // meshNeighbours() of the mesh
   int steps_ = 0;
   std::string reason_;
 };
