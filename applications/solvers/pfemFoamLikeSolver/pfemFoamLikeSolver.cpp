@@ -144,11 +144,14 @@ int main(int argc, char** argv) {
     long steps = 0, remeshes = 0, iterations = 0, retries = 0, factorizations = 0;
     std::size_t removed = 0, wallCorrections = 0, merged = 0, inserted = 0;
     bool connectivityChanged = true;
+    // Each material's meshed area now: kept up to date by the remesh and after each step,
+    // so that the volume correction, the audit and the remeshing share reuse one sum.
+    std::vector<double> volumes = materialAreas(state.nodes, state.triangles);
     // Merge close particles, triangulate, add particles on long edges (into the same
     // triangulation).
     auto remesh = [&] {
       Stopwatch clock;
-      const std::vector<double> before = materialAreas(state.nodes, state.triangles);
+      const std::vector<double> before = volumes;
       const SpacingReport spacing =
           mergeCloseParticles(state, controls.remeshing.minParticleDistance);
       merged += spacing.merged;
@@ -163,12 +166,11 @@ int main(int argc, char** argv) {
         reorderNodes(state, spatialOrder(state.nodes.x));  // the added nodes among the others
       }
       remeshCriterion.meshChanged(state.nodes, state.triangles);
+      volumes = materialAreas(state.nodes, state.triangles);
       // What remeshing itself adds or removes, apart from what the steps do.
-      if (steps > 0) {
-        const std::vector<double> after = materialAreas(state.nodes, state.triangles);
-        for (std::size_t m = 0; m < after.size(); ++m)
-          remeshVolumeChange[m] += after[m] - before[m];
-      }
+      if (steps > 0)
+        for (std::size_t m = 0; m < volumes.size(); ++m)
+          remeshVolumeChange[m] += volumes[m] - before[m];
       split.meshing += clock.seconds();
       connectivityChanged = true;
       ++remeshes;
@@ -179,10 +181,9 @@ int main(int argc, char** argv) {
       if (remeshNow) remesh();
       double dt = timeStep.propose(state.nodes, state.time, writes);
       const double courantStep = timeStep.unclipped();
-      std::vector<double> startVolumes = materialAreas(state.nodes, state.triangles);
       StepReport report;
       for (;;) {
-        stepSolver.setDilationRates(volumeCorrection.dilationRates(startVolumes, courantStep));
+        stepSolver.setDilationRates(volumeCorrection.dilationRates(volumes, courantStep));
         report = stepSolver.solve(state.nodes, state.triangles, dt, gravity, connectivityChanged);
         split.assembly += report.assemblySeconds;
         split.linearSolve += report.linearSolveSeconds;
@@ -207,7 +208,6 @@ int main(int argc, char** argv) {
         if (remeshReason.empty()) {
           remeshReason = "failure";
           remesh();
-          startVolumes = materialAreas(state.nodes, state.triangles);
         }
       }
       connectivityChanged = false;
@@ -220,7 +220,8 @@ int main(int argc, char** argv) {
       ++state.timeIndex;
       ++steps;
 
-      audit.record(state.time, materialAreas(state.nodes, state.triangles));
+      volumes = materialAreas(state.nodes, state.triangles);
+      audit.record(state.time, volumes);
       std::string functionProgress;
       for (const auto& f : functions) {
         f->execute(state);
