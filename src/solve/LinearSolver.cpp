@@ -212,17 +212,17 @@ class AmdPermutation {
     const int* Ai = A.innerIndexPtr();
     // AMD on the whole pattern (it is symmetric, with sorted rows, as amd_order wants).
     order_.resize(n);  // new index k <- old index order_[k]
-    inverse_.resize(n);
+    std::vector<int> inverse(n);
     if (n > 0 && amd_order(n, Ap, Ai, order_.data(), nullptr, nullptr) < AMD_OK)
       throw std::runtime_error("LinearSolver: AMD ordering failed");
-    for (int k = 0; k < n; ++k) inverse_[order_[k]] = k;
+    for (int k = 0; k < n; ++k) inverse[order_[k]] = k;
 
     // B's pattern with sorted rows: count the entries of each new row, then fill the new
     // columns in order of their new rows (a transposition by counting, twice over).
     const int nonZeros = Ap[n];
     std::vector<int> rowStart(n + 1, 0);
     for (int c = 0; c < n; ++c)
-      for (int q = Ap[c]; q < Ap[c + 1]; ++q) ++rowStart[inverse_[Ai[q]] + 1];
+      for (int q = Ap[c]; q < Ap[c + 1]; ++q) ++rowStart[inverse[Ai[q]] + 1];
     for (int r = 0; r < n; ++r) rowStart[r + 1] += rowStart[r];
     // By new rows: (new column, value index), new columns ascending within a row.
     std::vector<int> byRowColumn(nonZeros), byRowValue(nonZeros),
@@ -230,7 +230,7 @@ class AmdPermutation {
     for (int j = 0; j < n; ++j) {
       const int c = order_[j];
       for (int q = Ap[c]; q < Ap[c + 1]; ++q) {
-        const int r = inverse_[Ai[q]];
+        const int r = inverse[Ai[q]];
         byRowColumn[fill[r]] = j;
         byRowValue[fill[r]++] = q;
       }
@@ -260,7 +260,7 @@ class AmdPermutation {
   }
 
  private:
-  std::vector<int> order_, inverse_, gather_;
+  std::vector<int> order_, gather_;
   SparseMatrix permuted_;
 };
 
