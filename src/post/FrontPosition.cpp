@@ -58,24 +58,29 @@ int functionMaterial(const Dictionary& dict, const FunctionContext& context) {
   dict.error("material", "unknown material '" + name + "'; the phases are: " + known);
 }
 
-FrontPosition::FrontPosition(const std::string& name, const Dictionary& dict,
-                             const FunctionContext& context)
-    : material_(functionMaterial(dict, context)),
-      origin_(dict.getOrDefault<Vector>("origin", Vector::Zero())),
-      direction_(dict.getOrDefault<Vector>("direction", Vector(1, 0))),
-      file_(postProcessingFile(context.caseDir, name, context.startTimeName, "front.dat"),
-            {"time", "front"},
-            {"Front position of '" + dict.get<std::string>("material") +
-             "': max over the particles of its " +
-             (dict.getOrDefault<std::string>("particles", "mainBody") == "meshed"
-                  ? std::string("mesh")
-                  : std::string("main body")) +
-             " of (x - origin).direction [m]"}) {
-  dict.checkKeys({"type", "material", "origin", "direction", "region", "particles"});
+namespace {
+// `particles mainBody | meshed`: whether only the main body counts.
+bool readMainBodyOnly(const Dictionary& dict) {
   const std::string particles = dict.getOrDefault<std::string>("particles", "mainBody");
   if (particles != "mainBody" && particles != "meshed")
     dict.error("particles", "expected mainBody or meshed, found '" + particles + "'");
-  mainBodyOnly_ = particles == "mainBody";
+  return particles == "mainBody";
+}
+}  // namespace
+
+FrontPosition::FrontPosition(const std::string& name, const Dictionary& dict,
+                             const FunctionContext& context)
+    : material_(functionMaterial(dict, context)),
+      mainBodyOnly_(readMainBodyOnly(dict)),
+      origin_(dict.getOrDefault<Vector>("origin", Vector::Zero())),
+      direction_(dict.getOrDefault<Vector>("direction", Vector(1, 0))),
+      file_(
+          postProcessingFile(context.caseDir, name, context.startTimeName, "front.dat"),
+          {"time", "front"},
+          {"Front position of '" + dict.get<std::string>("material") +
+           "': max over the particles of its " + std::string(mainBodyOnly_ ? "main body" : "mesh") +
+           " of (x - origin).direction [m]"}) {
+  dict.checkKeys({"type", "material", "origin", "direction", "region", "particles"});
   if (!(direction_.norm() > 0)) dict.error("direction", "expected a non-zero vector");
   direction_.normalize();
   if (const Dictionary* region = dict.findDict("region")) {

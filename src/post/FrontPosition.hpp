@@ -41,7 +41,7 @@ class FrontPosition : public FunctionObject {
 
  private:
   int material_;
-  bool mainBodyOnly_ = true;
+  bool mainBodyOnly_;
   Vector origin_, direction_;
   Vector regionMin_ = Vector::Constant(-1e300), regionMax_ = Vector::Constant(1e300);
   DataFile file_;
