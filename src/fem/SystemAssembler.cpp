@@ -96,6 +96,14 @@ void SystemAssembler::buildPattern(const DofNumbering& dofs,
   }
 }
 
+bool SystemAssembler::onePerElement(std::span<const double> elementDensity,
+                                    std::span<const double> elementViscosity,
+                                    const AssemblyParameters& parameters) const {
+  const std::size_t n = elements_.size();
+  return elementDensity.size() == n && elementViscosity.size() == n &&
+         (parameters.elementDilation.empty() || parameters.elementDilation.size() == n);
+}
+
 namespace {
 // What both assemble() and residual() need of element `t`: its geometry on `positions`
 // (the divergence on the midpoint configuration when parameters.startPositions is given),
@@ -128,9 +136,7 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
                                std::span<const double> elementDensity,
                                std::span<const double> elementViscosity,
                                const AssemblyParameters& parameters) {
-  if (elementDensity.size() != elements_.size() || elementViscosity.size() != elements_.size() ||
-      !(parameters.elementDilation.empty() ||
-        parameters.elementDilation.size() == elements_.size()))
+  if (!onePerElement(elementDensity, elementViscosity, parameters))
     throw std::logic_error(
         "SystemAssembler::assemble: one density, viscosity (and dilation) per element");
   double* values = matrix_.valuePtr();
@@ -169,10 +175,7 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
                                const AssemblyParameters& parameters, const Eigen::VectorXd& y,
                                Eigen::VectorXd& r) {
   const Eigen::Index size = rhs_.size() - 1;
-  if (y.size() != size || elementDensity.size() != elements_.size() ||
-      elementViscosity.size() != elements_.size() ||
-      !(parameters.elementDilation.empty() ||
-        parameters.elementDilation.size() == elements_.size()))
+  if (y.size() != size || !onePerElement(elementDensity, elementViscosity, parameters))
     throw std::logic_error("SystemAssembler::residual: sizes do not match the pattern");
   values_.resize(size + 1);
   values_.head(size) = y;

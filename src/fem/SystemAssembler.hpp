@@ -54,6 +54,10 @@ class SystemAssembler {
   const std::vector<Triangle>& elements() const { return elements_; }
 
  private:
+  // One density and viscosity per element, and one dilation or none.
+  bool onePerElement(std::span<const double> elementDensity,
+                     std::span<const double> elementViscosity,
+                     const AssemblyParameters& parameters) const;
   SparseMatrix matrix_;
   Eigen::VectorXd rhs_{1};  // one entry more: where every constrained local row goes
   Eigen::VectorXd values_;  // y with a trailing 0 (the value of every constrained entry)
