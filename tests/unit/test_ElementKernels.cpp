@@ -29,6 +29,8 @@ ElementCoefficients coefficients(bool inertia = true) {
 
 const ElementVelocities oldVelocity{Vector(1, 2), Vector(3, 4), Vector(5, 6)};
 const Vector bodyForce(0.5, -4.0);
+// A triangle with no symmetry, for the tests that compare one form of the kernels with another.
+const ElementPositions generalTriangle{Vector(0.21, 0.13), Vector(1.43, 0.31), Vector(0.52, 0.97)};
 
 double& at(ElementMatrix& K, int a, int i, int b, int j) {
   return K(localDof(a, i), localDof(b, j));
@@ -246,7 +248,7 @@ namespace pfem::fem {
 namespace {
 
 TEST(ElementKernels, OnePassSystemEqualsTheSumOfItsParts) {
-  const ElementPositions x{Vector(0.21, 0.13), Vector(1.43, 0.31), Vector(0.52, 0.97)};
+  const ElementPositions& x = generalTriangle;
   ElementGeometry g;
   ASSERT_TRUE(computeGeometry(x, g));
   for (bool inertia : {false, true}) {
@@ -273,7 +275,7 @@ namespace pfem::fem {
 namespace {
 
 TEST(ElementKernels, MatrixFreeResidualEqualsRhsMinusMatrixTimesValues) {
-  const ElementPositions x{Vector(0.21, 0.13), Vector(1.43, 0.31), Vector(0.52, 0.97)};
+  const ElementPositions& x = generalTriangle;
   ElementGeometry g;
   ASSERT_TRUE(computeGeometry(x, g));
   ElementVector y;
@@ -300,7 +302,7 @@ namespace {
 // with that divergence (u = s x / 2) satisfies the continuity rows exactly, and without
 // the dilation it leaves each row with ∫ N_a s = A s / 3.
 TEST(ElementKernels, DilationMakesTheContinuityRowsAskForThatDivergence) {
-  const ElementPositions x{Vector(0.21, 0.13), Vector(1.43, 0.31), Vector(0.52, 0.97)};
+  const ElementPositions& x = generalTriangle;
   ElementGeometry g;
   ASSERT_TRUE(computeGeometry(x, g));
   const double s = 0.8;
