@@ -62,15 +62,8 @@ done
 work=$(mktemp -d "${TMPDIR:-/tmp}/pfemBench-damBreak.XXXXXX")
 if [[ "$keep" == no ]]; then trap 'rm -rf -- "$work"' EXIT; fi
 
-# Replaces the value of the first line `KEY value;` of FILE (the rest stays as it is).
-setEntry() {
-  local file=$1 key=$2 value=$3
-  grep -Eq "^[[:space:]]*${key}[[:space:]]+[^;]*;" "$file" || {
-    echo "run.sh: no '$key ...;' line in $file" >&2
-    return 1
-  }
-  sed -E -i "0,/^([[:space:]]*)${key}[[:space:]]+[^;]*;/s//\1${key} ${value};/" "$file"
-}
+# setEntry, copyDamBreakCase, maxDrift, frontScores.
+. "$here/damBreakCase.sh"
 
 # The first match of the extended regex PATTERN's group 1 in FILE, or nothing.
 firstMatch() {
@@ -105,9 +98,7 @@ data="$work/results.tsv"
 for level in "${levels[@]}"; do
   spacing=$(awk -v a="$a" -v n="$level" 'BEGIN { printf "%.10g", a / n }')
   case="$work/damBreak-a$level"
-  mkdir -p "$case"
-  cp -r "$repo/tutorials/damBreak/system" "$repo/tutorials/damBreak/constant" \
-    "$repo/tutorials/damBreak/martinMoyce1952_front.csv" "$case/"
+  copyDamBreakCase "$repo" "$case"
   setEntry "$case/system/blockPfemMeshDict" spacing "$spacing"
   setEntry "$case/system/controlDict" endTime "$endTime"
   setEntry "$case/system/controlDict" startFrom startTime  # each repeat from 0/
@@ -154,9 +145,7 @@ for level in "${levels[@]}"; do
   steps=$(firstMatch "$log" '^End of run at t = .* after ([0-9]+) steps.*')
   remeshes=$(firstMatch "$log" '^ +remeshes +([0-9]+) .*')
   iterationsPerStep=$(firstMatch "$log" '^ +nonlinear iterations +[0-9]+ \(([0-9.]+) per step\).*')
-  # The largest "max" over the materials.
-  drift=$(sed -En 's/^ +volume drift +[^ ]+ +max +([0-9.eE+-]+) .*/\1/p' "$log" |
-    awk 'NR == 1 || $1 > m { m = $1 } END { if (NR) printf "%.3e", m }')
+  drift=$(maxDrift "$log")
   split=$(sed -En 's/^ +wall time ([0-9.]+) s: meshing ([0-9.]+), assembly ([0-9.]+), linear solve ([0-9.]+), output ([0-9.]+), other ([-0-9.]+).*/\1 \2 \3 \4 \5 \6/p' "$log" | head -n 1)
   if [[ -z "$particles" || -z "$steps" || -z "$remeshes" || -z "$iterationsPerStep" ||
     -z "$drift" || -z "$split" ]]; then
@@ -170,8 +159,7 @@ for level in "${levels[@]}"; do
     fail "compareFront failed at a/$level, see $case/log.compareFront"
     continue
   }
-  # "front error (...): raw X%, after delay dT = D: Y%"
-  scores=$(sed -En 's/^front error .*: raw ([0-9.]+|inf)%, after delay dT = ([0-9.]+): ([0-9.]+|inf)%.*/\1 \2 \3/p' "$case/log.compareFront")
+  scores=$(frontScores "$case/log.compareFront")
   [[ -n "$scores" ]] || {
     fail "could not read the front error from $case/log.compareFront"
     continue

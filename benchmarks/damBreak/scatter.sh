@@ -17,6 +17,8 @@ level=${1:-16}
 for application in blockPfemMesh pfemFoamLikeSolver compareFront; do
   [[ -x "$bin/$application" ]] || { echo "scatter.sh: no $bin/$application" >&2; exit 1; }
 done
+# setEntry, copyDamBreakCase, maxDrift, frontScores.
+. "$here/damBreakCase.sh"
 work=$(mktemp -d "${TMPDIR:-/tmp}/pfemBench-scatter.XXXXXX")
 trap 'rm -rf -- "$work"' EXIT
 spacing=$(awk -v a="$a" -v n="$level" 'BEGIN { printf "%.10g", a / n }')
@@ -45,22 +47,15 @@ for variant in "${variants[@]}"; do
   change=${variant#*|}
   case="$work/case"
   rm -rf "$case"
-  mkdir -p "$case"
-  cp -r "$repo/tutorials/damBreak/system" "$repo/tutorials/damBreak/constant" \
-    "$repo/tutorials/damBreak/martinMoyce1952_front.csv" "$case/"
-  sed -E -i "0,/^([[:space:]]*)spacing[[:space:]]+[^;]*;/s//\1spacing ${spacing};/" \
-    "$case/system/blockPfemMeshDict"
+  copyDamBreakCase "$repo" "$case"
+  setEntry "$case/system/blockPfemMeshDict" spacing "$spacing"
   case "$change" in
     "") ;;
     append:*) printf '%s\n' "${change#append:}" >>"$case/system/pfemSolution" ;;
     *:*=*)
       file=${change%%:*}
       entry=${change#*:}
-      key=${entry%%=*}
-      value=${entry#*=}
-      grep -Eq "^[[:space:]]*${key}[[:space:]]+[^;]*;" "$case/system/$file" ||
-        { echo "scatter.sh: no '$key' in $file" >&2; exit 1; }
-      sed -E -i "0,/^([[:space:]]*)${key}[[:space:]]+[^;]*;/s//\1${key} ${value};/" "$case/system/$file"
+      setEntry "$case/system/$file" "${entry%%=*}" "${entry#*=}" || exit 1
       ;;
   esac
   "$bin/blockPfemMesh" -case "$case" >"$case/log.blockPfemMesh" 2>&1 ||
@@ -70,8 +65,8 @@ for variant in "${variants[@]}"; do
     { echo "scatter.sh: the solver failed ($label):" >&2; tail -n 3 "$case/log.solver" >&2; exit 1; }
   end=$(date +%s.%N)
   "$bin/compareFront" -case "$case" -length "$a" >"$case/log.compareFront" 2>&1
-  read -r delay error < <(sed -En 's/^front error .*after delay dT = ([0-9.]+): ([0-9.]+)%.*/\1 \2/p' "$case/log.compareFront")
-  drift=$(sed -En 's/^ +volume drift +[^ ]+ +max +([0-9.eE+-]+) .*/\1/p' "$case/log.solver" | head -n 1)
+  read -r _ delay error < <(frontScores "$case/log.compareFront")
+  drift=$(maxDrift "$case/log.solver")
   steps=$(sed -En 's/^End of run at t = .* after ([0-9]+) steps.*/\1/p' "$case/log.solver")
   wall=$(awk -v s="$start" -v e="$end" 'BEGIN { printf "%.2f", e - s }')
   printf '| %s | %s%% | %s | %.2f%% | %s | %s |\n' "$label" "$error" "$delay" \
