@@ -35,6 +35,7 @@ find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS kinsol nvecserial)
 find_package(VTK 9.1 REQUIRED CONFIG COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(GTest REQUIRED CONFIG)
+find_package(Threads REQUIRED)  # io/TimeFolderWriter writes on a second thread
 
 # SuiteSparse 5.12 on Debian 12 ships no CMake config and no .pc file.
 find_path(SUITESPARSE_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)

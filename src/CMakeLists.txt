@@ -17,7 +17,7 @@ endfunction()
 
 add_library(pfemFoam STATIC)
 target_include_directories(pfemFoam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pfemFoam PUBLIC Eigen3::Eigen)
+target_link_libraries(pfemFoam PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_definitions(pfemFoam PUBLIC PFEM_VERSION="${PROJECT_VERSION}")
 
 pfem_area(core)

@@ -1,5 +1,6 @@
 #include "io/CaseFiles.hpp"
 
+#include <SMP/Common/vtkSMPToolsAPI.h>  // vtkSMPTools.h does not compile as C++20 (VTK 9.1)
 #include <unistd.h>
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkCallbackCommand.h>
@@ -41,6 +42,15 @@ namespace pfem {
 namespace fs = std::filesystem;
 
 namespace {
+
+// VTK's default SMP back end (TBB in Debian) spreads the small loops of the XML reader and
+// writer over worker threads that then spin on sched_yield, on the cores the solver needs
+// (strace on damBreak a/8: 3400 sched_yield calls for 20 time folders). Grids this small are
+// read and written faster by one thread. Set once, before VTK's first parallel loop.
+void useSequentialVtkLoops() {
+  static const bool set = vtk::detail::smp::vtkSMPToolsAPI::GetInstance().SetBackend("Sequential");
+  (void)set;
+}
 
 // Field data names that are not solverState entries.
 const std::set<std::string> reservedFieldNames{"time", "timeIndex", "materialNames", "patchNames"};
@@ -420,6 +430,7 @@ fs::path writeTimeFolder(const fs::path& caseDir, const std::string& timeName,
   // Checked before the (possibly long) write, and again before the rename.
   if (!overwrite && fs::exists(target)) refuseExisting();
 
+  useSequentialVtkLoops();
   const vtkSmartPointer<vtkUnstructuredGrid> grid = toGrid(state);
   const fs::path temporary = caseDir / hiddenName(timeName, "tmp");
   removeQuietly(temporary);
@@ -452,6 +463,7 @@ fs::path writeTimeFolder(const fs::path& caseDir, const std::string& timeName,
 }
 
 CaseState readTimeFolder(const fs::path& timeFolder) {
+  useSequentialVtkLoops();
   if (!fs::is_directory(timeFolder))
     throw InputError("time folder '" + timeFolder.string() + "' does not exist");
   const fs::path file = timeFolder / timeFolderFileName;

@@ -13,6 +13,7 @@
 
 #include "core/InputError.hpp"
 #include "io/CaseFiles.hpp"
+#include "io/TimeFolderWriter.hpp"
 
 namespace fs = std::filesystem;
 using namespace pfem;
@@ -359,6 +360,49 @@ TEST_F(CaseFilesTest, BadArgumentsAreRefusedBeforeAnythingIsWritten) {
   badCell.triangles.push_back({0, 1, static_cast<int>(state.nodes.size())});
   EXPECT_THROW(writeTimeFolder(caseDir, "0", badCell, false), std::logic_error);
   EXPECT_TRUE(fs::is_empty(caseDir));
+}
+
+// The background writer: what it leaves is what writeTimeFolder and writePvd leave, even
+// though the caller changes its state right after handing it over.
+TEST_F(CaseFilesTest, BackgroundWriterWritesCopiesInOrderAndListsThemInThePvd) {
+  CaseState state = randomState(12, true);
+  std::vector<CaseState> handedOver;
+  {
+    TimeFolderWriter writer(caseDir);
+    for (const char* name : {"0", "0.1", "0.2"}) {
+      handedOver.push_back(state);
+      writer.write(name, state, false);
+      state.nodes.p.assign(state.nodes.size(), -7.0);  // the solver steps on meanwhile
+      state.time += 0.1;
+    }
+    writer.finish();
+    EXPECT_GT(writer.writingSeconds(), 0.0);
+  }
+  const char* names[] = {"0", "0.1", "0.2"};
+  for (int k = 0; k < 3; ++k) expectEqualStates(handedOver[k], readTimeFolder(caseDir / names[k]));
+  const auto entries = pvdEntries(caseDir / "myCase.pvd");
+  ASSERT_EQ(entries.size(), 3u);
+  EXPECT_EQ(entries.back().file, std::string("0.2/") + timeFolderFileName);
+  EXPECT_TRUE(hiddenEntries(caseDir).empty());
+}
+
+// An error on the writing thread reaches the caller at the next write or at finish(), and
+// the refused folder is left as it was.
+TEST_F(CaseFilesTest, BackgroundWriterRethrowsTheErrorOfAWriteAndKeepsTheOldFolder) {
+  writeTimeFolder(caseDir, "0.1", randomState(13, false), false);
+  const std::string before = readBytes(caseDir / "0.1" / timeFolderFileName);
+  TimeFolderWriter writer(caseDir);
+  writer.write("0.1", randomState(14, false), false);  // exists, and no overwrite
+  EXPECT_THROW(writer.finish(), std::runtime_error);
+  EXPECT_EQ(before, readBytes(caseDir / "0.1" / timeFolderFileName));
+  EXPECT_NO_THROW(writer.finish());  // reported once
+
+  writer.write("0.1", randomState(15, false), false);
+  EXPECT_THROW(writer.write("0.2", randomState(15, false), false), std::runtime_error);
+  EXPECT_FALSE(fs::exists(caseDir / "0.2"));  // not started after the error
+  writer.write("0.2", randomState(15, false), false);
+  EXPECT_NO_THROW(writer.finish());
+  EXPECT_TRUE(fs::exists(caseDir / "0.2" / timeFolderFileName));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "io/Dictionary.hpp"
 #include "io/Gravity.hpp"
 #include "io/Time.hpp"
+#include "io/TimeFolderWriter.hpp"
 #include "io/TimeNames.hpp"
 #include "materials/TransportProperties.hpp"
 #include "mesh/AlphaShapeMesher.hpp"
@@ -117,6 +118,7 @@ int main(int argc, char** argv) {
       remeshNow = false;
     }
 
+    TimeFolderWriter writer(caseDir);  // on a second thread; see io/TimeFolderWriter.hpp
     auto writeNow = [&](TimeSplit& split) {
       Stopwatch clock;
       const bool meshCurrent = remeshCriterion.meshedPositions().size() == state.nodes.size();
@@ -128,8 +130,7 @@ int main(int argc, char** argv) {
       state.solverState["deltaT"] = timeStep.unclipped();
       for (std::size_t m = 0; m < audit.names().size(); ++m)
         state.solverState["initialVolume." + audit.names()[m]] = audit.initial()[m];
-      writeTimeFolder(caseDir, timeName(state.time, control.timePrecision), state, true);
-      writePvd(caseDir);
+      writer.write(timeName(state.time, control.timePrecision), state, true);
       audit.flush();
       for (const auto& f : functions) f->flush();
       split.output += clock.seconds();
@@ -195,6 +196,7 @@ int main(int argc, char** argv) {
                     state.time, dt, report.failure.c_str());
         if (!timeStep.halve()) {
           writeNow(split);
+          writer.finish();
           throw InputError("time step below minDeltaT " + std::to_string(timeStep.minDeltaT()) +
                            " at t = " + timeName(state.time, 10) +
                            "; the last good state is written in " +
@@ -250,6 +252,11 @@ int main(int argc, char** argv) {
           functionProgress.c_str(), written ? "  [written]" : "");
     }
 
+    {
+      Stopwatch clock;
+      writer.finish();  // the last folder is complete, and any write error reported, first
+      split.output += clock.seconds();
+    }
     const double total = wall.seconds();
     std::printf("\nEnd of run at t = %s after %ld steps (%ld step retries)\n",
                 timeName(state.time, control.timePrecision).c_str(), steps, retries);
@@ -278,6 +285,10 @@ int main(int argc, char** argv) {
         "  wall time %.3f s: meshing %.3f, assembly %.3f, linear solve %.3f, output %.3f, "
         "other %.3f\n",
         total, split.meshing, split.assembly, split.linearSolve, split.output, other);
+    std::printf(
+        "  time folders written on a second thread in %.3f s (output above: what the steps "
+        "waited for them)\n",
+        writer.writingSeconds());
     return 0;
   });
 }
