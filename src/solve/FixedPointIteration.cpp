@@ -13,6 +13,51 @@ namespace pfem {
 
 static_assert(std::is_same_v<realtype, double>, "KINSOL must be built in double precision");
 
+namespace {
+
+// KINSOL's Anderson acceleration spends its time in a few vector kernels on vectors of all
+// the unknowns. SUNDIALS' serial kernels are plain loops, compiled without vectorization,
+// and a dot product then waits on one chain of additions: they were 9% of damBreak a/16
+// (perf), as much as the residual assembly. SUNDIALS lets a vector bring its own kernels;
+// these are Eigen's (vectorized, several partial sums). Set on the vector KINSOL clones
+// its work vectors from, so every vector it makes has them.
+Eigen::Map<Eigen::VectorXd> view(N_Vector v) {
+  return {N_VGetArrayPointer(v), static_cast<Eigen::Index>(N_VGetLength(v))};
+}
+realtype dotProduct(N_Vector x, N_Vector y) { return view(x).dot(view(y)); }
+void linearSum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
+  view(z) = a * view(x) + b * view(y);  // element by element: z may be x or y
+}
+void scale(realtype c, N_Vector x, N_Vector z) { view(z) = c * view(x); }
+int dotProductMulti(int count, N_Vector x, N_Vector* ys, realtype* dots) {
+  const auto xv = view(x);
+  for (int i = 0; i < count; ++i) dots[i] = xv.dot(view(ys[i]));
+  return 0;
+}
+int linearCombination(int count, realtype* c, N_Vector* xs, N_Vector z) {
+  // z may be xs[0] (KINSOL does so): its own term first.
+  auto zv = view(z);
+  int first = 0;
+  if (count > 0 && xs[0] == z) {
+    zv *= c[0];
+    first = 1;
+  } else {
+    zv.setZero();
+  }
+  for (int i = first; i < count; ++i) zv += c[i] * view(xs[i]);
+  return 0;
+}
+
+void useEigenKernels(N_Vector v) {
+  v->ops->nvdotprod = dotProduct;
+  v->ops->nvlinearsum = linearSum;
+  v->ops->nvscale = scale;
+  v->ops->nvdotprodmulti = dotProductMulti;
+  v->ops->nvlinearcombination = linearCombination;
+}
+
+}  // namespace
+
 struct FixedPointIteration::Kinsol {
   SUNContext context = nullptr;
   void* memory = nullptr;
@@ -77,6 +122,7 @@ struct FixedPointIteration::Kinsol {
       memory = KINCreate(context);
       if (!iterate || !unit || !memory) throw std::runtime_error("KINSOL: out of memory");
       N_VConst(1.0, unit);
+      useEigenKernels(iterate);
       // Anderson depth must be set before KINInit (TOOLCHAIN.md: after it, KINSol crashes).
       check(KINSetMAA(memory, andersonDepth), "KINSetMAA");
       check(KINInit(memory, evaluate, iterate), "KINInit");

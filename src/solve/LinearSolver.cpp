@@ -274,12 +274,26 @@ class AmdPermutation {
 // free-surface node, a matrix that is not quasi-definite) hands the matrix to KLU, which
 // pivots. Only the upper triangle is read: StepSettings allows this solver only where the
 // matrix is symmetric.
+// SimplicialLDLT that analyses a matrix already in its final order. Eigen 3.4's own
+// analyzePattern() recognises NaturalOrdering only with Eigen::Index indices; with int indices
+// it copies the matrix twice (a full symmetric pattern for the ordering, then the upper
+// triangle), which was a fifth of each analysis on damBreak (perf).
+class PreorderedLdlt
+    : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> {
+ public:
+  void analyzePreordered(const SparseMatrix& upper) {
+    m_P.resize(0);
+    m_Pinv.resize(0);
+    analyzePattern_preordered(upper, true);
+  }
+};
+
 class LdltSolver final : public LinearSolver {
  public:
   void analyzePattern(const SparseMatrix& matrix) override {
     requireCompressedSquare(matrix);
     ordering_.analyze(matrix);
-    ldlt_.analyzePattern(ordering_.gather(matrix));
+    ldlt_.analyzePreordered(ordering_.gather(matrix));
     fallbackAnalysed_ = false;
   }
   bool factorize(const SparseMatrix& matrix) override {
@@ -323,7 +337,7 @@ class LdltSolver final : public LinearSolver {
     return true;
   }
   AmdPermutation ordering_;
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
+  PreorderedLdlt ldlt_;
   Eigen::VectorXd work_, solution_;
   std::unique_ptr<KluSolver> fallback_;
   bool fallbackAnalysed_ = false, usingFallback_ = false;

@@ -4,6 +4,7 @@
 // and the checks of system/pfemSolution's step settings.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 
 #include "core/InputError.hpp"
@@ -71,6 +72,35 @@ TEST(FixedPointIteration, AndersonDepthIsCappedBelowTheSize) {
   ASSERT_TRUE(r.converged) << r.failure;
   EXPECT_NEAR(y[0], cosineFixedPoint(0.5), 1e-11);
   EXPECT_LT(r.iterations, 20);
+}
+
+// On an affine map g(y) = M y + b, Anderson acceleration of depth m is GMRES in disguise
+// (Walker & Ni, SIAM J. Numer. Anal. 49, 2011): when the part of M that does not vanish has
+// rank <= m, it reaches the fixed point in about rank + 2 iterations, where the plain
+// iteration, contracting by 0.9 per step, needs over 250 for 1e-12. This exercises the
+// vector kernels KINSOL runs on (dot products, linear sums and combinations).
+TEST(FixedPointIteration, AndersonSolvesAnAffineMapOfLowRankInAFewSteps) {
+  constexpr int n = 5;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  M(0, 3) = 0.9;  // a rotation by 90 degrees, scaled by 0.9, of unknowns 0 and 3
+  M(3, 0) = -0.9;
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+  const Eigen::VectorXd fixedPoint = (Eigen::MatrixXd::Identity(n, n) - M).lu().solve(b);
+  const FixedPointIteration::Map map = [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) {
+    g = M * y + b;
+    return true;
+  };
+  FixedPointIteration iteration;
+  for (int depth : {0, 3}) {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+    const auto r = iteration.solve(y, Eigen::VectorXd::Ones(n), map, depth, 1e-12, 400);
+    ASSERT_TRUE(r.converged) << r.failure;
+    EXPECT_LT((y - fixedPoint).lpNorm<Eigen::Infinity>(), 1e-10) << "depth " << depth;
+    if (depth == 0)
+      EXPECT_GT(r.iterations, 250);
+    else
+      EXPECT_LE(r.iterations, 5);
+  }
 }
 
 TEST(FixedPointIteration, ReportsMapFailuresDivergenceAndExceptions) {
