@@ -54,5 +54,17 @@ png="$work/damBreak.png"
 # -a takes the first free display from -n on; starting the search at a random number keeps
 # clear of an X server of an earlier run that is still shutting down (its lock file gone,
 # its socket not yet), which made the test fail once in a while when run back to back.
-xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x1024x24" \
-  "$pvpython" "$here/paraviewSmoke.py" "$caseDir" "$png"
+# It still failed about once in twenty full ctest runs, in under 3 s (before ParaView had
+# read anything), so a failed attempt is shown and tried once more on another display; a
+# real fault of the files fails both attempts.
+render() {
+  xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x1024x24" \
+    "$pvpython" "$here/paraviewSmoke.py" "$caseDir" "$png" >"$work/log.paraview" 2>&1
+}
+if ! render; then
+  echo "paraviewSmoke: the first attempt failed; its output:" >&2
+  cat "$work/log.paraview" >&2
+  echo "paraviewSmoke: trying once more on another display" >&2
+  render || { cat "$work/log.paraview" >&2; fail "ParaView could not read or render the case"; }
+fi
+cat "$work/log.paraview"
