@@ -10,9 +10,12 @@ runs=${2:-3}
 source=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d /tmp/damBreakVariants.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-cp -r "$source/tutorials/damBreak" "$work/case"
+# copyDamBreakCase (the tutorial's inputs, no results) and setEntry, shared with
+# benchmarks/damBreak/run.sh and scatter.sh.
+. "$source/benchmarks/damBreak/damBreakCase.sh"
+copyDamBreakCase "$source" "$work/case"
 cd "$work/case"
-sed -i -E 's/^startFrom[[:space:]].*/startFrom startTime;/' system/controlDict  # rerun from 0
+setEntry system/controlDict startFrom startTime  # rerun from 0
 "$build/bin/blockPfemMesh" > log.blockPfemMesh
 cp system/pfemSolution pfemSolution.base
 
