@@ -70,16 +70,7 @@ CaseState damBreakColumn(int perA) {
   return fem::makeLatticeTank(o);
 }
 
-TransportProperties water() {
-  TransportProperties t;
-  MaterialProperties m;
-  m.name = "water";
-  m.transportModel = "Newtonian";
-  m.rho = rho;
-  m.mu = mu;
-  t.materials.push_back(m);
-  return t;
-}
+TransportProperties water() { return TransportProperties::newtonian("water", rho, mu); }
 
 // Courant 0.5 at the collapse velocity scale sqrt(2 g a).
 double stepFor(int perA) { return 0.5 * (a / perA) / std::sqrt(2 * g * a); }

@@ -89,6 +89,15 @@ TransportProperties TransportProperties::read(const Dictionary& dict) {
   return properties;
 }
 
+TransportProperties TransportProperties::newtonian(const std::string& name, double rho, double mu) {
+  MaterialProperties m;
+  m.name = name;
+  m.transportModel = "Newtonian";
+  m.rho = rho;
+  m.mu = mu;
+  return TransportProperties{{m}};
+}
+
 int TransportProperties::index(const std::string& name) const {
   for (std::size_t i = 0; i < materials.size(); ++i)
     if (materials[i].name == name) return int(i);

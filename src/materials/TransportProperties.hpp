@@ -18,20 +18,22 @@
 namespace pfem {
 
 struct MaterialProperties {
-  std::string name;            // the phase name
-  std::string transportModel;  // "Newtonian" or "BinghamMohrCoulomb"
-  double rho = 0.0;            // density [kg/m^3]
-  double mu = 0.0;             // dynamic viscosity [Pa s]
-  double frictionAngleDegrees = 0.0;  // phi
-  double cohesion = 0.0;              // c [Pa]
-  double regularization = 0.0;        // n [s]
-  std::optional<double> shearModulus; // G [Pa]; absent: no elastic phase
+  std::string name;                    // the phase name
+  std::string transportModel;          // "Newtonian" or "BinghamMohrCoulomb"
+  double rho = 0.0;                    // density [kg/m^3]
+  double mu = 0.0;                     // dynamic viscosity [Pa s]
+  double frictionAngleDegrees = 0.0;   // phi
+  double cohesion = 0.0;               // c [Pa]
+  double regularization = 0.0;         // n [s]
+  std::optional<double> shearModulus;  // G [Pa]; absent: no elastic phase
 };
 
 struct TransportProperties {
   std::vector<MaterialProperties> materials;  // in the order of `phases`
 
   static TransportProperties read(const Dictionary& dict);
+  // One Newtonian phase, for cases built in code (the tests' and benchmarks' lattices).
+  static TransportProperties newtonian(const std::string& name, double rho, double mu);
   // Index of a phase by name, or -1.
   int index(const std::string& name) const;
   std::vector<std::string> names() const;

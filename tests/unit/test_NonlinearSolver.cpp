@@ -143,16 +143,7 @@ TEST(FixedPointIteration, ReportsMapFailuresDivergenceAndExceptions) {
   EXPECT_TRUE(r.converged);
 }
 
-TransportProperties water() {
-  TransportProperties t;
-  MaterialProperties m;
-  m.name = "water";
-  m.transportModel = "Newtonian";
-  m.rho = 1000.0;
-  m.mu = 1e-3;
-  t.materials.push_back(m);
-  return t;
-}
+TransportProperties water() { return TransportProperties::newtonian("water", 1000.0, 1e-3); }
 
 constexpr double a = 0.05715, g = 9.81;
 

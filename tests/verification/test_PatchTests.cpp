@@ -26,16 +26,7 @@ namespace {
 
 constexpr double rho = 1000.0, mu = 1e-3, g = 9.81;
 
-TransportProperties water() {
-  TransportProperties t;
-  MaterialProperties m;
-  m.name = "water";
-  m.transportModel = "Newtonian";
-  m.rho = rho;
-  m.mu = mu;
-  t.materials.push_back(m);
-  return t;
-}
+TransportProperties water() { return TransportProperties::newtonian("water", rho, mu); }
 
 // A full tank: particles touch both side walls; walls end at the free-surface height.
 CaseState column(double jitter) {
