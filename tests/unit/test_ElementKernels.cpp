@@ -241,12 +241,6 @@ TEST(ElementKernels, StrainAndShearRate) {
   EXPECT_NEAR(shearRate(D), gamma, 1e-13);
 }
 
-}  // namespace
-}  // namespace pfem::fem
-
-namespace pfem::fem {
-namespace {
-
 TEST(ElementKernels, OnePassSystemEqualsTheSumOfItsParts) {
   const ElementPositions& x = generalTriangle;
   ElementGeometry g;
@@ -268,12 +262,6 @@ TEST(ElementKernels, OnePassSystemEqualsTheSumOfItsParts) {
   }
 }
 
-}  // namespace
-}  // namespace pfem::fem
-
-namespace pfem::fem {
-namespace {
-
 TEST(ElementKernels, MatrixFreeResidualEqualsRhsMinusMatrixTimesValues) {
   const ElementPositions& x = generalTriangle;
   ElementGeometry g;
@@ -291,12 +279,6 @@ TEST(ElementKernels, MatrixFreeResidualEqualsRhsMinusMatrixTimesValues) {
     EXPECT_LT((r - expected).cwiseAbs().maxCoeff(), 1e-13 * expected.cwiseAbs().maxCoeff());
   }
 }
-
-}  // namespace
-}  // namespace pfem::fem
-
-namespace pfem::fem {
-namespace {
 
 // The volume correction's dilation s turns the constraint into div u = s: a velocity field
 // with that divergence (u = s x / 2) satisfies the continuity rows exactly, and without
