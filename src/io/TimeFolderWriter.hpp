@@ -40,8 +40,8 @@ class TimeFolderWriter {
   std::filesystem::path caseDir_;
   std::thread thread_;
   std::exception_ptr error_;
-  double writingSeconds_ = 0.0;  // written by the thread, read after join()
-  double lastWriteSeconds_ = 0.0;
+  double writingSeconds_ = 0.0;    // the finished writes, summed by join()
+  double lastWriteSeconds_ = 0.0;  // set by the thread, read after it is joined
 };
 
 }  // namespace pfem

@@ -244,6 +244,8 @@ class AmdPermutation {
     // by rows is A(order_[r], order_[j]), equal for the symmetric matrices this is for.
     gather_ = std::move(byRowValue);
   }
+  // B's pattern (its values are those of the last gather(), or none yet).
+  const SparseMatrix& permutedPattern() const { return permuted_; }
   const SparseMatrix& gather(const SparseMatrix& A) {
     const double* from = A.valuePtr();
     double* to = permuted_.valuePtr();
@@ -264,16 +266,6 @@ class AmdPermutation {
   SparseMatrix permuted_;
 };
 
-// Eigen SimplicialLDLT for the symmetric step system (includeInertia no, divergence at the
-// end of the step) on the matrix permuted by AmdPermutation: lumped mass and
-// viscosity (positive definite) on the velocities, -tau times a Laplacian (negative
-// definite, with p = 0 on the free surface) on the pressures. Such a symmetric
-// quasi-definite matrix has an LDL^T factorization for every symmetric ordering, with the
-// sign of each pivot that of its block (Vanderbei, SIAM J. Optim. 5, 1995), so no pivoting
-// is needed. A pivot whose sign or size says otherwise (a pressure island with no
-// free-surface node, a matrix that is not quasi-definite) hands the matrix to KLU, which
-// pivots. Only the upper triangle is read: StepSettings allows this solver only where the
-// matrix is symmetric.
 // SimplicialLDLT that analyses a matrix already in its final order. Eigen 3.4's own
 // analyzePattern() recognises NaturalOrdering only with Eigen::Index indices; with int indices
 // it copies the matrix twice (a full symmetric pattern for the ordering, then the upper
@@ -288,12 +280,22 @@ class PreorderedLdlt
   }
 };
 
+// Eigen SimplicialLDLT for the symmetric step system (includeInertia no, divergence at the
+// end of the step) on the matrix permuted by AmdPermutation: lumped mass and
+// viscosity (positive definite) on the velocities, -tau times a Laplacian (negative
+// definite, with p = 0 on the free surface) on the pressures. Such a symmetric
+// quasi-definite matrix has an LDL^T factorization for every symmetric ordering, with the
+// sign of each pivot that of its block (Vanderbei, SIAM J. Optim. 5, 1995), so no pivoting
+// is needed. A pivot whose sign or size says otherwise (a pressure island with no
+// free-surface node, a matrix that is not quasi-definite) hands the matrix to KLU, which
+// pivots. Only the upper triangle is read: StepSettings allows this solver only where the
+// matrix is symmetric.
 class LdltSolver final : public LinearSolver {
  public:
   void analyzePattern(const SparseMatrix& matrix) override {
     requireCompressedSquare(matrix);
     ordering_.analyze(matrix);
-    ldlt_.analyzePreordered(ordering_.gather(matrix));
+    ldlt_.analyzePreordered(ordering_.permutedPattern());  // the elimination tree: no values
     fallbackAnalysed_ = false;
   }
   bool factorize(const SparseMatrix& matrix) override {
