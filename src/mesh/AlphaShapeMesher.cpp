@@ -45,8 +45,8 @@ struct AlphaShapeMesher::Triangulation {
   std::size_t nodeCount = 0;  // the nodes it holds: 0 .. nodeCount-1
 };
 
-AlphaShapeMesher::AlphaShapeMesher(double alpha)
-    : alpha_(alpha), delaunay_(std::make_unique<Triangulation>()) {}
+AlphaShapeMesher::AlphaShapeMesher(double alpha, const Vector& up)
+    : alpha_(alpha), up_(up), delaunay_(std::make_unique<Triangulation>()) {}
 AlphaShapeMesher::~AlphaShapeMesher() = default;
 
 MeshingStatistics AlphaShapeMesher::mesh(Nodes& nodes, std::vector<Triangle>& triangles) {
@@ -109,6 +109,14 @@ MeshingStatistics AlphaShapeMesher::extract(Nodes& nodes, std::vector<Triangle>&
         const Point centre = CGAL::circumcenter(face->vertex(0)->point(), face->vertex(1)->point(),
                                                 face->vertex(2)->point());
         const double radius = std::sqrt(CGAL::squared_distance(centre, face->vertex(0)->point()));
+        // Only a tie the alpha shape would keep: wall nodes along a sloping or curved wall
+        // are collinear only to round-off, and the flat wall-only triangles between them
+        // have huge circles that every nearby particle is "on" to a relative 1e-9.
+        const double spacing =
+            (nodes.h[face->vertex(0)->info()] + nodes.h[face->vertex(1)->info()] +
+             nodes.h[face->vertex(2)->info()]) /
+            3.0;
+        if (!(radius < alpha_ * spacing)) continue;
         const double distance = std::sqrt(CGAL::squared_distance(centre, opposite->point()));
         if (std::abs(distance - radius) > 1e-9 * radius) continue;
         delaunay.flip(face, i);
@@ -157,7 +165,8 @@ MeshingStatistics AlphaShapeMesher::extract(Nodes& nodes, std::vector<Triangle>&
   statistics.keptTriangles = triangles.size();
 
   setBoundaryFlags(nodes, triangles);
-  dropWallCornerTriangles(nodes, triangles);
+  dropAirAboveStillSurface(nodes, triangles, up_);
+  dropWallCornerTriangles(nodes, triangles, up_);
   statistics.keptTriangles = triangles.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (nodes.flags[i] & NodeFlag::freeSurface) ++statistics.freeSurfaceNodes;

@@ -19,14 +19,16 @@ struct MeshingStatistics {
 class AlphaShapeMesher {
  public:
   // alpha: a triangle is kept when its circumradius < alpha * h, h the mean spacing of
-  // its three nodes (DESIGN: alpha ~ 1.2-1.4).
-  explicit AlphaShapeMesher(double alpha);
+  // its three nodes (DESIGN: alpha ~ 1.2-1.4). up: the direction against gravity (unit, or
+  // zero without gravity), for the free surface at walls (dropWallCornerTriangles).
+  explicit AlphaShapeMesher(double alpha, const Vector& up = Vector::Zero());
   ~AlphaShapeMesher();
   AlphaShapeMesher(const AlphaShapeMesher&) = delete;
   AlphaShapeMesher& operator=(const AlphaShapeMesher&) = delete;
 
   // Triangulates nodes.x; keeps the triangles that pass the alpha test and are not made
-  // of wall nodes only; orients them counter-clockwise; drops wall-corner triangles
+  // of wall nodes only; orients them counter-clockwise; drops the air above a still
+  // surface under a wall (dropAirAboveStillSurface) and wall-corner triangles
   // (dropWallCornerTriangles). Then sets the freeSurface,
   // isolated and interface flags of the particles (see setBoundaryFlags).
   MeshingStatistics mesh(Nodes& nodes, std::vector<Triangle>& triangles);
@@ -41,6 +43,7 @@ class AlphaShapeMesher {
  private:
   MeshingStatistics extract(Nodes& nodes, std::vector<Triangle>& triangles);
   double alpha_;
+  Vector up_;
   struct Triangulation;
   std::unique_ptr<Triangulation> delaunay_;
 };
@@ -57,9 +60,28 @@ void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles);
 // free surface that meets it (above the waterline in a corner, beyond the toe of a column on the
 // bed): its free edge would carry a non-zero pressure (the pressure is linear in it, p = 0 at the
 // particle only), a spurious traction that sets water at rest in motion. Where the particle is
-// level with the outer node the triangle is the fluid's own corner and stays. Sets the flags again;
-// returns how many were dropped.
-std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangles);
+// level with the outer node the triangle is the fluid's own corner and stays.
+//
+// "Level" above is measured along the wall, which is right for a vertical wall only. Where
+// gravity is known (`up` = -g/|g|, zero when there is none), a triangle whose free edge (from
+// the particle to the outer node) is level across gravity to within 0.05 rad also stays: a
+// still free surface that ends on a sloping bank at its own level, where along the bank the
+// particle may be nearer the node below (an acute waterline on a gentle slope).
+// Sets the flags again; returns how many were dropped.
+std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangles,
+                                    const Vector& up = Vector::Zero());
+
+// With gravity (`up` = -g/|g|; nothing happens when it is zero), drops the triangles that
+// are air above a still free surface: those with an edge at one level (its two ends within
+// 0.05 h across gravity, one of them a free-surface particle) and a wall node as the third
+// node, above that level. Under a wall that leans over the water the alpha shape bridges the
+// wedge of air between the surface and the wall (a wall node up to 2 alpha h away joins
+// surface particles, or a surface particle and the waterline's wall node); its free edges
+// rise to the wall and would carry the negative pressure of the wall node, as in
+// dropWallCornerTriangles. Repeats until no triangle goes (each pass bares the particles under
+// the last one). Sets the flags again; returns how many were dropped.
+std::size_t dropAirAboveStillSurface(Nodes& nodes, std::vector<Triangle>& triangles,
+                                     const Vector& up);
 
 // An order of the points along a space-filling curve (CGAL's spatial sort), used to
 // number unknowns so that neighbours are close in memory and in the matrix.

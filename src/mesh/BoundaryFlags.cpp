@@ -60,7 +60,10 @@ void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles) {
 
 namespace pfem {
 
-std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangles) {
+std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangles,
+                                    const Vector& up) {
+  // The slope below which an edge counts as level: 0.05 rad, about 3 degrees.
+  constexpr double levelTolerance = 0.05;
   // To ask whether a particle shares a wall node with another of its triangles.
   std::vector<int> start, incident;
   triangleIncidence(nodes.size(), triangles, start, incident);
@@ -97,8 +100,13 @@ std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangl
     }
     const int inner = shared0 ? walls[0] : walls[1];
     const int outer = shared0 ? walls[1] : walls[0];
-    // The particle level with the inner node: the triangle reaches past the free surface
-    // along the wall. Level with the outer node: it is the fluid's own corner; keep it.
+    // A free edge level with the particle (across gravity) is a free surface at rest ending
+    // on the wall at its own level, whatever the wall's slope: the fluid's own corner.
+    const Vector freeEdge = nodes.x[outer] - nodes.x[particle];
+    if (std::abs(up.dot(freeEdge)) <= levelTolerance * freeEdge.norm() && up != Vector::Zero())
+      continue;
+    // The particle level with the inner node along the wall: the triangle reaches past the free
+    // surface along the wall. Level with the outer node: it is the fluid's own corner; keep it.
     const Vector along = nodes.x[outer] - nodes.x[inner];
     const double t01 = (nodes.x[particle] - nodes.x[inner]).dot(along) / along.squaredNorm();
     if (t01 < 0.5) drop[e] = true, ++dropped;
@@ -109,6 +117,47 @@ std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangl
     if (!drop[e]) triangles[kept++] = triangles[e];
   triangles.resize(kept);
   setBoundaryFlags(nodes, triangles);
+  return dropped;
+}
+
+}  // namespace pfem
+
+namespace pfem {
+
+std::size_t dropAirAboveStillSurface(Nodes& nodes, std::vector<Triangle>& triangles,
+                                     const Vector& up) {
+  if (up == Vector::Zero()) return 0;
+  constexpr double levelTolerance = 0.05;  // of h: what counts as one level
+  std::size_t dropped = 0;
+  // Each pass uncovers the next layer of an air wedge under an overhanging wall: a particle
+  // becomes free surface once the triangle above it is gone.
+  for (std::size_t pass = 0; pass < triangles.size(); ++pass) {
+    std::vector<bool> drop(triangles.size(), false);
+    std::size_t droppedNow = 0;
+    for (std::size_t e = 0; e < triangles.size(); ++e) {
+      const Triangle& t = triangles[e];
+      const double tolerance = levelTolerance * (nodes.h[t[0]] + nodes.h[t[1]] + nodes.h[t[2]]) / 3;
+      for (int k = 0; k < 3 && !drop[e]; ++k) {
+        // The edge (a, b) level at the surface, the wall node c above it.
+        const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+        if (!nodes.isWall(c)) continue;
+        const bool surface = (!nodes.isWall(a) && (nodes.flags[a] & NodeFlag::freeSurface)) ||
+                             (!nodes.isWall(b) && (nodes.flags[b] & NodeFlag::freeSurface));
+        if (!surface) continue;
+        const double ha = up.dot(nodes.x[a]), hb = up.dot(nodes.x[b]);
+        if (std::abs(ha - hb) > tolerance || up.dot(nodes.x[c]) <= std::max(ha, hb) + tolerance)
+          continue;
+        drop[e] = true, ++droppedNow;
+      }
+    }
+    if (droppedNow == 0) break;
+    std::size_t kept = 0;
+    for (std::size_t e = 0; e < triangles.size(); ++e)
+      if (!drop[e]) triangles[kept++] = triangles[e];
+    triangles.resize(kept);
+    setBoundaryFlags(nodes, triangles);
+    dropped += droppedNow;
+  }
   return dropped;
 }
 

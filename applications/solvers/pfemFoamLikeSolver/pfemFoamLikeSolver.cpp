@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
     protectLaterResults(caseDir, state.time, startName, args.flag("overwrite"));
 
     PfemStepSolver stepSolver(stepSettings, transport);
-    AlphaShapeMesher mesher(controls.remeshing.alpha);
+    AlphaShapeMesher mesher(controls.remeshing.alpha, upwards(gravity));
     RemeshCriterion remeshCriterion(controls.remeshing);
     ParticleMotion motion(state, controls.wallClearance, controls.domain);
     WriteSchedule writes(control, state.time, state.timeIndex);

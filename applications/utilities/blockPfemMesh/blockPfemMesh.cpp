@@ -1,5 +1,6 @@
 // blockPfemMesh: turns system/blockPfemMeshDict (walls and bodies) into the case's
-// initial state 0/: wall nodes, particles on a lattice, and their alpha-shape mesh
+// initial state 0/: wall nodes, particles (a layer on each body's free sides, a lattice
+// inside), and their alpha-shape mesh
 // (DESIGN.md sections 2, 3 and 5). Everything is read and checked before anything is
 // written, so bad input never touches an existing 0/.
 #include <cmath>
@@ -16,9 +17,11 @@
 #include "io/Arguments.hpp"
 #include "io/CaseFiles.hpp"
 #include "io/Dictionary.hpp"
+#include "io/Gravity.hpp"
 #include "io/TimeNames.hpp"
 #include "materials/TransportProperties.hpp"
 #include "mesh/AlphaShapeMesher.hpp"
+#include "mesh/RemeshCriterion.hpp"
 #include "post/VolumeAudit.hpp"
 
 namespace fs = std::filesystem;
@@ -78,8 +81,16 @@ void printSummary(const Scene& scene, const TransportProperties& transport,
             << "    free-surface particles " << meshing.freeSurfaceNodes << "\n"
             << "    isolated particles     " << meshing.isolatedParticles << "\n";
 
-  // Meshed against geometric area: the alpha shape of a lattice covers the body (see
-  // fillWithLattice), up to half cells where a free side meets a wall.
+  // The worst triangle of 0/: slivers along sloping or curved walls would show here.
+  double worstQuality = 1.0;
+  for (const Triangle& t : state.triangles)
+    worstQuality = std::min(
+        worstQuality, shapeQuality(state.nodes.x[t[0]], state.nodes.x[t[1]], state.nodes.x[t[2]]));
+  std::cout << "    worst element quality  " << fixed(worstQuality, 3)
+            << " (4 sqrt(3) area / sum of squared edges: 1 for an equilateral triangle)\n";
+
+  // Meshed against geometric area: the alpha shape of the particles and wall nodes covers
+  // the body (see fillBody), up to half cells where a free side meets a wall beyond it.
   const std::vector<double> meshed = materialAreas(state.nodes, state.triangles);
   std::vector<double> geometric(transport.materials.size(), 0.0);
   for (const Body& body : scene.bodies) geometric[body.materialIndex] += body.area();
@@ -97,8 +108,8 @@ void printSummary(const Scene& scene, const TransportProperties& transport,
     if (geometric[m] > 0.0 && std::abs(meshed[m] / geometric[m] - 1.0) > 0.01)
       std::cout << "Warning: the mesh of '" << transport.materials[m].name << "' covers "
                 << fixed(meshed[m] / geometric[m], 4)
-                << " of its bodies' area: a lattice follows a slanted or curved side only to "
-                   "within h, and the sides of a box should be multiples of its h\n";
+                << " of its bodies' area: is a body thinner than h, or does one end on a "
+                   "wall beyond its corner?\n";
   std::size_t wallNodes = 0;
   for (std::size_t n : placed.wallNodesPerPatch) wallNodes += n;
   std::cout << "\nNodes: " << state.nodes.size() << " (" << wallNodes << " wall nodes, "
@@ -134,7 +145,7 @@ int blockPfemMesh(int argc, char** argv) {
     throw InputError("the initial time folder " + zero.string() +
                      " exists already; run with -overwrite to replace it");
 
-  // 2. Wall nodes, then particles (one lattice per body).
+  // 2. Wall nodes, then particles (see fillBody).
   CaseState state;
   const PlacedNodes placed = placeNodes(scene, transport.names(), state);
   bool elastic = false;
@@ -144,8 +155,13 @@ int blockPfemMesh(int argc, char** argv) {
   const double placeSeconds = clock.seconds();
 
   // 3. The initial mesh.
+  // With gravity, as the solver meshes (the free surface at walls depends on what is level).
+  const fs::path gravityFile = caseDir / "constant" / "g";
+  const Vector up = fs::exists(gravityFile)
+                        ? upwards(readGravity(Dictionary::fromFile(gravityFile)))
+                        : Vector::Zero();
   const MeshingStatistics meshing =
-      AlphaShapeMesher(alpha.value).mesh(state.nodes, state.triangles);
+      AlphaShapeMesher(alpha.value, up).mesh(state.nodes, state.triangles);
   const double meshSeconds = clock.seconds();
 
   // 4. Write 0/ (atomically) and the case's .pvd.
