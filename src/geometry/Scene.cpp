@@ -147,8 +147,43 @@ void checkTopLevelKeys(const Dictionary& dict) {
   }
 }
 
-// The relative size below which two pieces count as touching rather than overlapping.
+// The relative size below which two bodies count as touching rather than overlapping.
 constexpr double contactTolerance = 1e-6;
+
+// Moves the body's vertices that lie within onWallTolerance h of a wall onto it (onto the
+// wall's corner when that is as near), so that a body drawn against a sloping or curved
+// wall with rounded coordinates rests on it exactly; vertices that then coincide are merged.
+void attachToWalls(Body& body, const std::vector<Wall>& walls) {
+  const double reach = onWallTolerance * body.spacing;
+  for (Vector& v : body.boundary) {
+    double closest = reach;
+    Vector target = v;
+    bool onCorner = false;
+    for (const Wall& wall : walls)
+      for (const Vector& corner : wall.points)
+        if (const double d = (corner - v).norm(); d <= reach && (!onCorner || d < closest))
+          closest = d, target = corner, onCorner = true;
+    if (!onCorner)
+      for (const Wall& wall : walls)
+        for (std::size_t s = 0; s < wall.segmentCount(); ++s) {
+          const Vector& a = wall.segmentStart(s);
+          const Vector ab = wall.segmentEnd(s) - a;
+          const double t = std::clamp((v - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+          const Vector q = a + t * ab;
+          if (const double d = (q - v).norm(); d <= closest) closest = d, target = q;
+        }
+    v = target;
+  }
+  Polygon merged;
+  for (const Vector& v : body.boundary)
+    if (merged.empty() || v != merged.back()) merged.push_back(v);
+  while (merged.size() > 1 && merged.back() == merged.front()) merged.pop_back();
+  if (merged.size() < 3 || signedArea(merged) <= 0.0)
+    throw InputError(body.where, body.keyPath,
+                     "body '" + body.name + "' has no area left once its vertices within " +
+                         number(onWallTolerance) + " h of a wall are put on the wall");
+  body.boundary = merged;
+}
 
 }  // namespace
 
@@ -180,6 +215,7 @@ Scene Scene::read(const Dictionary& dict, const std::vector<std::string>& materi
     scene.bodies.push_back(readBody(bodies.subDict(name), name, defaultSpacing, materialNames));
   }
   if (scene.bodies.empty()) dict.error("bodies", "no bodies: give at least one body");
+  for (Body& body : scene.bodies) attachToWalls(body, scene.walls);
   return scene;
 }
 
@@ -196,7 +232,7 @@ void Scene::checkArrangement() const {
     for (const Wall& wall : walls)
       for (std::size_t s = 0; s < wall.segmentCount(); ++s)
         if (segmentCrossesInterior(wall.segmentStart(s), wall.segmentEnd(s), body.boundary,
-                                   contactTolerance * body.spacing))
+                                   onWallTolerance * body.spacing))
           throw InputError(body.where, body.keyPath,
                            "body '" + body.name + "' crosses wall '" + wall.name +
                                "': its segment " + format(wall.segmentStart(s)) + "-" +
@@ -248,32 +284,38 @@ PlacedNodes placeNodes(const Scene& scene, const std::vector<std::string>& mater
   Nodes& nodes = state.nodes;
 
   // Particles first (into their own arrays), so the node arrays are sized once.
-  std::vector<LineSegment> keepAwayFrom;
+  std::vector<LineSegment> walls, earlierBodies;
   for (const Wall& wall : scene.walls)
     for (std::size_t s = 0; s < wall.segmentCount(); ++s)
-      keepAwayFrom.push_back({wall.segmentStart(s), wall.segmentEnd(s)});
+      walls.push_back({wall.segmentStart(s), wall.segmentEnd(s)});
   std::vector<std::vector<Vector>> particles;
   std::size_t particleCount = 0;
   for (const Body& body : scene.bodies) {
-    particles.push_back(fillWithLattice(body.boundary, body.spacing, keepAwayFrom));
+    particles.push_back(fillBody(body.boundary, body.spacing, walls, earlierBodies));
     if (particles.back().empty())
       throw InputError(body.where, body.keyPath,
                        "no particle fits in body '" + body.name +
                            "' with spacing h = " + number(body.spacing) +
                            ": every lattice point is outside it or closer than h/2 to a wall "
-                           "or to an earlier body; make it larger or h smaller");
+                           "or to an earlier body, and its free sides closer than h/4 to a wall; "
+                           "make it larger or h smaller");
     particleCount += particles.back().size();
     placed.particlesPerBody.push_back(particles.back().size());
     // Later bodies keep h/2 away from this one, so a shared side gets one row of particles.
     for (std::size_t k = 0; k < body.boundary.size(); ++k)
-      keepAwayFrom.push_back({body.boundary[k], body.boundary[(k + 1) % body.boundary.size()]});
+      earlierBodies.push_back({body.boundary[k], body.boundary[(k + 1) % body.boundary.size()]});
   }
 
+  // A body's vertex on a wall (where a free surface meets a sloping bank, say) is a wall
+  // node, so that the free surface ends on the wall at its own level.
+  std::vector<Vector> bodyVertices;
+  for (const Body& body : scene.bodies)
+    bodyVertices.insert(bodyVertices.end(), body.boundary.begin(), body.boundary.end());
   std::vector<WallDiscretization> discretized;
   std::size_t wallNodeBound = 0;
   double smallestWallSpacing = 1e300;
   for (const Wall& wall : scene.walls) {
-    discretized.push_back(discretizeWall(wall));
+    discretized.push_back(discretizeWall(wall, bodyVertices));
     wallNodeBound += discretized.back().nodes.size();
     smallestWallSpacing = std::min(smallestWallSpacing, wall.spacing);
   }

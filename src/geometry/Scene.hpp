@@ -25,6 +25,11 @@
 
 namespace pfem {
 
+// A body's vertex or side closer than this fraction of its spacing h to a wall counts as on
+// the wall: far below what particles at spacing h resolve (the wall guard keeps particles
+// 0.05 h off walls), and far above the rounding of coordinates written to a few digits.
+inline constexpr double onWallTolerance = 0.01;
+
 struct Scene {
   std::optional<double> alpha;  // the dictionary's `alpha`, if given
   std::vector<Wall> walls;      // in file order: patch index = position
@@ -33,10 +38,12 @@ struct Scene {
   // Reads and checks every entry on its own: unknown keys, spacing > 0, known wall types
   // and materials (`materialNames`, from constant/transportProperties), boxes with
   // min < max, polygons that are simple and have an area. InputError on the first problem.
+  // A body's vertices within onWallTolerance h of a wall are then put on the wall.
   static Scene read(const Dictionary& dict, const std::vector<std::string>& materialNames);
 
   // Checks how the pieces sit together: no two bodies share area (touching is fine) and
-  // no wall cuts through a body. InputError naming both offenders.
+  // no wall cuts through a body by more than onWallTolerance h. InputError naming both
+  // offenders.
   void checkArrangement() const;
 };
 
@@ -45,11 +52,12 @@ struct PlacedNodes {
   std::vector<std::size_t> particlesPerBody;
 };
 
-// Fills state.nodes with the wall nodes (wall by wall; a node where two walls meet is
-// made once and belongs to the first wall) and then the particles (body by body, see
-// fillWithLattice; a body keeps h/2 away from the bodies before it, so particles on a
-// shared side are made once), numbered 0..N-1 in that order. Sets state.wallSegments
-// and the material and patch names. InputError for a body in which no particle fits.
+// Fills state.nodes with the wall nodes (wall by wall, with a node at every body vertex on
+// a wall; a node where two walls meet is made once and belongs to the first wall) and then
+// the particles (body by body, see fillBody; a body keeps h/2 away from the bodies before
+// it, so particles on a shared side are made once), numbered 0..N-1 in that order. Sets
+// state.wallSegments and the material and patch names. InputError for a body in which no particle
+// fits.
 PlacedNodes placeNodes(const Scene& scene, const std::vector<std::string>& materialNames,
                        CaseState& state);
 

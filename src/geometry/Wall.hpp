@@ -44,6 +44,12 @@ struct WallDiscretization {
 // down when within a relative 1e-9 of an integer, so that a length that is a multiple of h
 // gives exactly L / h parts despite rounding). Corners are nodes; a closed polyline does
 // not repeat its first node.
-WallDiscretization discretizeWall(const Wall& wall);
+//
+// `throughPoints` are points that must be nodes: a body's vertex on the wall, where its
+// side leaves the wall (the waterline on a sloping bank). A segment that holds such a point
+// at none of its regular nodes (within 1e-6 h) is cut there, and each piece is split into
+// ceil(length / h) equal parts, so that the node spacing stays between h/2 and h except on
+// a piece shorter than h. Points farther than 1e-6 h from the wall are ignored.
+WallDiscretization discretizeWall(const Wall& wall, const std::vector<Vector>& throughPoints = {});
 
 }  // namespace pfem

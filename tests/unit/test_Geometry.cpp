@@ -190,10 +190,10 @@ TEST(Wall, ClosedPolylineDoesNotRepeatItsStart) {
       EXPECT_GT((d.nodes[i] - d.nodes[j]).norm(), 0.2);
 }
 
-TEST(Lattice, BoxInAWallCornerGetsExactlyWidthTimesHeightOverHSquared) {
+TEST(BodyFill, BoxInAWallCornerGetsExactlyWidthTimesHeightOverHSquared) {
   const std::vector<LineSegment> walls{{Vector(0, 3 * a), Vector(0, 0)},
                                        {Vector(0, 0), Vector(8 * a, 0)}};
-  const auto particles = fillWithLattice(box(0, 0, a, 2 * a), h, walls);
+  const auto particles = fillBody(box(0, 0, a, 2 * a), h, walls, {});
   EXPECT_EQ(particles.size(), std::size_t(16 * 32));
   for (const Vector& p : particles) {
     EXPECT_GE(minimumDistanceToSegments(p, walls), h * (1 - 1e-9));  // first row at h
@@ -210,20 +210,88 @@ TEST(Lattice, BoxInAWallCornerGetsExactlyWidthTimesHeightOverHSquared) {
   EXPECT_EQ(onTop, 16);
 }
 
-TEST(Lattice, FreeBoxIncludesItsWholeBoundary) {
-  EXPECT_EQ(fillWithLattice(box(0, 0, 1, 1), 0.25, {}).size(), 25u);
-  // Width 1.1 is not a multiple of 0.25: columns at 0 ... 1.0, none beyond the box.
-  EXPECT_EQ(fillWithLattice(box(0, 0, 1.1, 1), 0.25, {}).size(), 25u);
+TEST(BodyFill, FreeBoxIncludesItsWholeBoundary) {
+  EXPECT_EQ(fillBody(box(0, 0, 1, 1), 0.25, {}, {}).size(), 25u);
+  // Width 1.1 is not a multiple of 0.25: the right side x = 1.1 gets its own particles,
+  // the lattice column x = 1.0 (0.1 from it) goes, and the bottom and top sides are split
+  // into 5 parts of 0.22: 18 on the boundary, 3 x 3 inside.
+  const auto wide = fillBody(box(0, 0, 1.1, 1), 0.25, {}, {});
+  EXPECT_EQ(wide.size(), 27u);
+  int onRight = 0;
+  for (const Vector& p : wide) onRight += std::abs(p.x() - 1.1) < 1e-12;
+  EXPECT_EQ(onRight, 5);
   // A wall through the middle keeps particles h/2 away: the row on it goes, no other.
   const std::vector<LineSegment> wall{{Vector(-1, 0.5), Vector(2, 0.5)}};
-  EXPECT_EQ(fillWithLattice(box(0, 0, 1, 1), 0.25, wall).size(), 20u);
+  EXPECT_EQ(fillBody(box(0, 0, 1, 1), 0.25, wall, {}).size(), 20u);
 }
 
-TEST(Lattice, PolygonKeepsPointsInsideAndOnItsBoundary) {
-  // Right triangle with legs 1, h = 0.25: the points with i + j <= 4.
-  EXPECT_EQ(fillWithLattice({{0, 0}, {1, 0}, {0, 1}}, 0.25, {}).size(), 15u);
-  // The L, h = 0.25: 25 points of the unit square minus the 4 strictly in the notch.
-  EXPECT_EQ(fillWithLattice(lShape, 0.25, {}).size(), 21u);
+TEST(BodyFill, PolygonGetsItsBoundaryLayerAndTheLatticeInside) {
+  // Right triangle with legs 1, h = 0.25: 4 + 4 particles on the legs, 6 on the
+  // hypotenuse (length sqrt 2, 6 parts, its ends included once), and the lattice points
+  // at least h/2 inside: (0.25 0.25) (0.5 0.25) (0.25 0.5).
+  const auto triangle = fillBody({{0, 0}, {1, 0}, {0, 1}}, 0.25, {}, {});
+  EXPECT_EQ(triangle.size(), 17u);
+  for (const Vector& p : triangle) {
+    EXPECT_TRUE(locatePoint(p, {{0, 0}, {1, 0}, {0, 1}}, 1e-12) != PointLocation::outside);
+    for (const Vector& q : triangle) {
+      if (&p != &q) {
+        EXPECT_GT((p - q).norm(), 0.17);
+      }
+    }
+  }
+  // The L, h = 0.25, sides on the lattice: 16 particles on its boundary and 5 inside, the
+  // 21 lattice points of the unit square outside the notch.
+  EXPECT_EQ(fillBody(lShape, 0.25, {}, {}).size(), 21u);
+}
+
+TEST(BodyFill, SideOnASlopingWallIsLeftToTheWallNodes) {
+  // Water below y = 0.1 against a 30 degree slope from (0.1, 0): the sloping side is the
+  // wall's; no particle is nearer than h/4 to it, the lattice none nearer than h/2, and the
+  // free top is a row of particles at y = 0.1 up to h from the waterline.
+  const double spacing = 0.005;
+  const double run = 0.1 / std::tan(M_PI / 6);
+  const Vector toe(0.1, 0), waterline(0.1 + run, 0.1);
+  const std::vector<LineSegment> walls{
+      {Vector(0, 0.15), Vector(0, 0)}, {Vector(0, 0), toe}, {toe, Vector(0.1 + 1.5 * run, 0.15)}};
+  const Polygon water{{0, 0}, toe, waterline, {0, 0.1}};
+  const auto particles = fillBody(water, spacing, walls, {});
+  int topRow = 0;
+  double lastOnTop = 0;
+  for (const Vector& p : particles) {
+    const double toSlope = distancePointSegment(p, walls[2][0], walls[2][1]);
+    EXPECT_GE(toSlope, 0.25 * spacing);
+    if (std::abs(p.y() - 0.1) < 1e-12) {
+      ++topRow;
+      lastOnTop = std::max(lastOnTop, p.x());
+    } else {
+      EXPECT_GE(minimumDistanceToSegments(p, walls), 0.5 * spacing * (1 - 1e-9));
+    }
+  }
+  // The top side from (0, 0.1) to the waterline: ceil(length / h) parts, the wall's ends
+  // (the left wall and the waterline) not particles.
+  const int parts = int(std::ceil((0.1 + run) / spacing));
+  EXPECT_EQ(topRow, parts - 1);
+  EXPECT_NEAR(waterline.x() - lastOnTop, (0.1 + run) / parts, 1e-12);
+}
+
+TEST(Wall, BodyVerticesOnAWallBecomeNodes) {
+  // A slope of length 1 at h = 0.3 has 4 parts; a waterline at 0.5 of it is none of their
+  // nodes, so the slope is cut there and each half split into 2 parts of 0.25.
+  const Vector top(std::cos(0.5), std::sin(0.5));
+  const Wall slope = makeWall({{0, 0}, top}, 0.3);
+  const WallDiscretization d = discretizeWall(slope, {0.5 * top, Vector(5, 5)});
+  ASSERT_EQ(d.nodes.size(), 5u);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR((d.nodes[k] - 0.25 * k * top).norm(), 0.0, 1e-15);
+  EXPECT_EQ(d.nodes[2], 0.5 * top);  // the point itself, not a rounded copy
+  // A point at 0.6: pieces of 0.6 (2 parts of 0.3) and 0.4 (2 parts of 0.2).
+  const WallDiscretization e = discretizeWall(slope, {0.6 * top});
+  ASSERT_EQ(e.nodes.size(), 5u);
+  EXPECT_NEAR((e.nodes[1] - 0.3 * top).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((e.nodes[3] - 0.8 * top).norm(), 0.0, 1e-15);
+  // A point on a regular node changes nothing (the lattice cases stay bit-identical).
+  const WallDiscretization regular = discretizeWall(slope);
+  const WallDiscretization same = discretizeWall(slope, {0.75 * top});
+  EXPECT_EQ(regular.nodes, same.nodes);
 }
 
 TEST(Scene, PlaceNodesNumbersWallsFirstAndSharesCorners) {
@@ -291,10 +359,11 @@ TEST(Scene, EmptyBodyIsAnInputError) {
   Body body;
   body.name = "sliver";
   body.keyPath = "bodies/sliver";
-  body.boundary = box(0, 0, 1, 0.1);
+  body.boundary = box(0, 0, 1, 0.05);
   body.spacing = 0.25;
   scene.bodies = {body};
-  scene.walls = {makeWall({{-1, 0}, {2, 0}}, 0.25)};  // its only row sits on the wall
+  // Its only lattice row sits on the wall, and its top side is closer than h/4 to it.
+  scene.walls = {makeWall({{-1, 0}, {2, 0}}, 0.25)};
   CaseState state;
   try {
     placeNodes(scene, {"water"}, state);
@@ -433,5 +502,41 @@ TEST(SceneRead, BadEntriesNameTheirKeyPath) {
     const std::string error = readError(c.text);
     EXPECT_EQ(error.rfind(c.says, 0), 0u) << c.text << "\n-> " << error;
     EXPECT_NE(error.find("blockPfemMeshDict:"), std::string::npos) << error;
+  }
+}
+
+// A body drawn against a sloping wall with coordinates rounded to 7 digits rests on it: its
+// vertex within onWallTolerance h is put on the wall (and on its corner when that is as
+// near); a body that really crosses the wall is refused.
+TEST(SceneRead, VerticesWithinAFractionOfHOfAWallArePutOnIt) {
+  const char* dictionary = R"(
+    spacing 0.005;
+    walls
+    {
+        bed   { type wall; points ((0 0) (0.1 0)); }
+        slope { type wall; points ((0.1 0) (0.3598076211 0.15)); }
+    }
+    bodies
+    {
+        water { material water; shape polygon; points ((0 0) (0.1000000 0) (0.2732051 0.1) (0 0.1)); }
+    }
+  )";
+  const Scene scene = readScene(dictionary);
+  const Vector a(0.1, 0), b(0.3598076211, 0.15);
+  const Vector& waterline = scene.bodies[0].boundary[2];
+  EXPECT_LT(std::abs(cross(b - a, waterline - a)) / (b - a).norm(), 1e-15);
+  EXPECT_LT((waterline - Vector(0.2732051, 0.1)).norm(), 1e-7);
+  EXPECT_NO_THROW(scene.checkArrangement());
+
+  // 0.05 h through the wall (5e-4 m along the surface) is a crossing, with the message of old.
+  std::string crossing = dictionary;
+  crossing.replace(crossing.find("0.2732051 0.1"), 13, "0.2737051 0.1");
+  const Scene crossed = readScene(crossing);
+  try {
+    crossed.checkArrangement();
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("body 'water' crosses wall 'slope'"), std::string::npos)
+        << e.what();
   }
 }

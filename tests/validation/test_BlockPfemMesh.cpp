@@ -160,7 +160,7 @@ TEST(BlockPfemMesh, BadInputExitsWithItsMessageAndLeavesZeroUntouched) {
       {"empty body",
        dict,
        bodyStart,
-       "    sliver { material water; shape box; min (0.3 0); max (0.35 0.001); }\n" + bodyStart,
+       "    sliver { material water; shape box; min (0.3 0); max (0.35 0.0005); }\n" + bodyStart,
        {"bodies/sliver", "no particle fits in body 'sliver'"}},
       {"unknown key in a body",
        dict,
