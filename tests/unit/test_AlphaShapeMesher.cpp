@@ -313,3 +313,94 @@ TEST(AlphaShapeMesher, AddedNodesGiveTheMeshOfAllNodes) {
   // Nodes that the last mesh did not hold are refused, not silently mis-meshed.
   EXPECT_THROW(incremental.addNodes(nodes, first, triangles), std::logic_error);
 }
+
+// Wall nodes along a 45 degree bank are collinear only to round-off, so the Delaunay
+// triangulation holds flat wall-only faces along it; their circles are huge, every nearby
+// particle is "on" them to a relative 1e-9, and flipping such ties (meant for lattice squares
+// in a tank's corner) once wrecked the mesh along the bank. Every wall segment of the bank
+// must be the base of a kept triangle, and no particle next to it a free-surface particle.
+TEST(AlphaShapeMesher, MeshFollowsABankOffTheLattice) {
+  const double h = 0.005;
+  Nodes nodes;
+  const int segments = 43;  // a bank of length 0.15 sqrt 2 in parts of 1.01 h
+  const Vector toe(0.1, 0), top(0.25, 0.15);
+  for (int k = 0; k <= segments; ++k)
+    addWallNode(nodes, toe + (top - toe) * (double(k) / segments), h);
+  // The lattice above the bank, at least h/2 from it, below y = 0.1 and left of x = 0.2.
+  for (int j = 1; j <= 20; ++j)
+    for (int i = 20; i <= 40; ++i) {
+      const Vector p(i * h, j * h);
+      if ((p.y() - (p.x() - 0.1)) / std::sqrt(2.0) >= 0.5 * h * (1 - 1e-9))
+        addParticle(nodes, p, h);
+    }
+  std::vector<Triangle> triangles;
+  AlphaShapeMesher(1.3).mesh(nodes, triangles);
+  for (int k = 0; k < segments; ++k) {
+    const Vector middle = 0.5 * (nodes.x[k] + nodes.x[k + 1]);
+    if (middle.y() > 0.09 || middle.y() < 0.01) continue;  // the part under the lattice
+    const bool based = std::any_of(triangles.begin(), triangles.end(), [&](const Triangle& t) {
+      return std::count(t.begin(), t.end(), k) && std::count(t.begin(), t.end(), k + 1);
+    });
+    EXPECT_TRUE(based) << "wall segment " << k;
+  }
+  for (std::size_t i = segments + 1; i < nodes.size(); ++i) {
+    const Vector& p = nodes.x[i];
+    const bool besideTheBank = (p.y() - (p.x() - 0.1)) / std::sqrt(2.0) < 1.5 * h;
+    if (besideTheBank && p.y() > 0.01 && p.y() < 0.09 && p.x() > 0.1 + 2 * h) {
+      EXPECT_FALSE(nodes.flags[i] & NodeFlag::freeSurface) << p.transpose();
+    }
+  }
+}
+
+// Water at rest under a wall leaning over it: the alpha shape bridges the wedge of air
+// between the surface y = 1 and the wall (nodes w0 at the waterline (1, 1), w1 (0.9, 1.6)).
+// With gravity, the triangles on a level edge of the surface with a wall node above go,
+// the water below stays; without gravity nothing is known to be level and nothing goes.
+TEST(AlphaShapeMesher, AirUnderAnOverhangingWallIsDropped) {
+  auto make = [](double leftHeight) {
+    Nodes nodes;
+    addWallNode(nodes, {1, 1}, 1.0);           // 0: w0, the waterline
+    addWallNode(nodes, {0.9, 1.6}, 1.0);       // 1: w1, over the water
+    addWallNode(nodes, {1.2, 0}, 1.0);         // 2: down the wall
+    addParticle(nodes, {0.5, 1}, 1.0);         // 3: surface
+    addParticle(nodes, {0, leftHeight}, 1.0);  // 4: surface
+    addParticle(nodes, {0.4, 0.3}, 1.0);       // 5: below
+    std::vector<Triangle> triangles{{4, 3, 1}, {3, 0, 1}, {5, 0, 3}, {5, 2, 0}, {4, 5, 3}};
+    setBoundaryFlags(nodes, triangles);
+    return std::make_pair(nodes, triangles);
+  };
+  auto [nodes, triangles] = make(1.0);
+  EXPECT_EQ(dropAirAboveStillSurface(nodes, triangles, Vector(0, 1)), 2u);
+  EXPECT_EQ(triangles.size(), 3u);
+  for (const Triangle& t : triangles) EXPECT_EQ(std::count(t.begin(), t.end(), 1), 0);
+  EXPECT_TRUE(nodes.flags[3] & NodeFlag::freeSurface);
+
+  auto [still, same] = make(1.0);
+  EXPECT_EQ(dropAirAboveStillSurface(still, same, Vector::Zero()), 0u);
+  // A surface that is not level (the left particle 0.1 lower) is no still surface: the
+  // triangle over it stays, and with it the one beside, whose particle it keeps inside.
+  auto [sloped, slopedTriangles] = make(0.9);
+  EXPECT_EQ(dropAirAboveStillSurface(sloped, slopedTriangles, Vector(0, 1)), 0u);
+}
+
+// The fluid's own corner at an acute waterline: on a bank at 30 degrees the last surface
+// particle p is h from the waterline node w (level with it) but nearer, along the bank, to
+// the node b below, which it shares with the water beneath. Measured along the bank it looks
+// like air reaching past the surface; across gravity its free edge p-w is level: kept.
+TEST(AlphaShapeMesher, CornerAtAnAcuteWaterlineIsKept) {
+  auto make = [] {
+    Nodes nodes;
+    const Vector w(1, 1), b = w - Vector(std::cos(M_PI / 6), std::sin(M_PI / 6));
+    addWallNode(nodes, b, 1.0);            // 0
+    addWallNode(nodes, w, 1.0);            // 1
+    addParticle(nodes, {0, 1}, 1.0);       // 2: p, on the surface
+    addParticle(nodes, {-0.8, 0.4}, 1.0);  // 3: the water beneath
+    std::vector<Triangle> triangles{{0, 1, 2}, {3, 0, 2}};
+    setBoundaryFlags(nodes, triangles);
+    return std::make_pair(nodes, triangles);
+  };
+  auto [withGravity, kept] = make();
+  EXPECT_EQ(dropWallCornerTriangles(withGravity, kept, Vector(0, 1)), 0u);
+  auto [without, dropped] = make();
+  EXPECT_EQ(dropWallCornerTriangles(without, dropped), 1u);
+}

@@ -1,0 +1,168 @@
+// Water at rest beside walls off the particle lattice (tutorials/slopingTank and variants):
+// banks at 30, 45, 60 and 75 degrees, a circular bowl, and a rectangular tank rotated 10
+// degrees against the axes. For 1 s: max |u| < 1e-3 sqrt(g H), |p - rho g (H - y)| < 1% of
+// rho g H at every particle, no particle removed, no wall correction, no step retried, and a
+// raw volume drift (volume correction off) below 0.1%; the initial mesh covers the water's
+// polygon to within 1%, has no sliver, and no particle below the surface is a free-surface
+// particle, at t = 0 or in any later folder (after the remeshes).
+//
+// The tolerances are those of tests/validation/test_HydrostaticTank.cpp. A P1/P1 scheme whose
+// stabilization vanishes on the hydrostatic state is exact here on any mesh, provided the
+// free surface (p = 0) is only where the surface is, and ends on each wall at its own level;
+// what the tests guard is exactly that, so the measured errors are at round-off (1e-12).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "geometry/Polygon.hpp"
+#include "io/CaseFiles.hpp"
+#include "io/TimeNames.hpp"
+#include "mesh/RemeshCriterion.hpp"
+#include "post/VolumeAudit.hpp"
+#include "support/CaseRunner.hpp"
+
+using namespace pfem;
+using pfem::test::CaseRunner;
+
+namespace {
+
+constexpr double rho = 1000, g = 9.81, H = 0.1, spacing = 0.005;
+
+struct Geometry {
+  std::vector<std::pair<std::string, std::vector<Vector>>> walls;  // name, polyline
+  Polygon water;                                                   // below y = H
+};
+
+std::string point(const Vector& p) {
+  char text[64];
+  std::snprintf(text, sizeof text, "(%.15g %.15g)", p.x(), p.y());
+  return text;
+}
+
+std::string points(const std::vector<Vector>& list) {
+  std::string s;
+  for (const Vector& p : list) s += point(p) + " ";
+  return s;
+}
+
+// Where the polyline crosses y = H (on its segment from a to b).
+Vector atWaterLevel(const Vector& a, const Vector& b) {
+  return a + (H - a.y()) / (b.y() - a.y()) * (b - a);
+}
+
+// A vertical left wall, a bed 0.1 m long, and a bank rising at theta up to 0.15 m.
+Geometry bank(double degrees) {
+  const double run = 1.0 / std::tan(degrees * M_PI / 180);
+  const Vector toe(0.1, 0);
+  Geometry geometry;
+  geometry.walls = {{"left", {{0, 0.15}, {0, 0}}},
+                    {"bed", {{0, 0}, toe}},
+                    {"bank", {toe, toe + Vector(0.15 * run, 0.15)}}};
+  geometry.water = {{0, 0}, toe, toe + Vector(H * run, H), {0, H}};
+  return geometry;
+}
+
+// The lower half of a circle of radius 0.15 m (48 segments), filled to H.
+Geometry bowl() {
+  const double radius = 0.15;
+  std::vector<Vector> arc;
+  for (int k = 0; k <= 48; ++k) {
+    const double angle = M_PI + M_PI * k / 48;
+    arc.emplace_back(radius * std::cos(angle), radius + radius * std::sin(angle));
+  }
+  Geometry geometry;
+  geometry.walls = {{"bowl", arc}};
+  std::size_t first = 0, last = arc.size() - 1;
+  while (arc[first].y() >= H) ++first;
+  while (arc[last].y() >= H) --last;
+  geometry.water.push_back(atWaterLevel(arc[first - 1], arc[first]));
+  for (std::size_t k = first; k <= last; ++k) geometry.water.push_back(arc[k]);
+  geometry.water.push_back(atWaterLevel(arc[last], arc[last + 1]));
+  return geometry;
+}
+
+// A tank 0.1 m wide and 0.15 m high, turned 10 degrees counter-clockwise about its lower
+// left corner: the bed slopes, the left side leans away from the water, the right side
+// over it.
+Geometry rotatedTank(double degrees) {
+  const double c = std::cos(degrees * M_PI / 180), s = std::sin(degrees * M_PI / 180);
+  auto turned = [&](double x, double y) { return Vector(c * x - s * y, s * x + c * y); };
+  const Vector topLeft = turned(0, 0.15), bottomLeft = turned(0, 0);
+  const Vector bottomRight = turned(0.1, 0), topRight = turned(0.1, 0.15);
+  Geometry geometry;
+  geometry.walls = {{"tank", {topLeft, bottomLeft, bottomRight, topRight}}};
+  geometry.water = {bottomLeft, bottomRight, atWaterLevel(bottomRight, topRight),
+                    atWaterLevel(bottomLeft, topLeft)};
+  return geometry;
+}
+
+void expectStillWater(const Geometry& geometry, const std::string& tag) {
+  CaseRunner c("slopingTank", tag);
+  std::string walls;
+  for (const auto& [name, line] : geometry.walls)
+    walls += "    " + name + " { type wall; points (" + points(line) + "); }\n";
+  CaseRunner::write(c.dir() / "system/blockPfemMeshDict",
+                    "spacing " + std::to_string(spacing) + ";\nwalls\n{\n" + walls +
+                        "}\nbodies\n{\n    water { material water; shape polygon; points (" +
+                        points(geometry.water) + "); }\n}\n");
+  const auto mesh = c.run("blockPfemMesh");
+  ASSERT_EQ(mesh.exitStatus, 0) << mesh.output;
+
+  // The initial state: the polygon's area, no sliver, the free surface at the surface only.
+  const CaseState initial = readTimeFolder(c.dir() / "0");
+  EXPECT_NEAR(materialAreas(initial.nodes, initial.triangles)[0] / polygonArea(geometry.water), 1.0,
+              0.01);
+  double worst = 1;
+  for (const Triangle& t : initial.triangles)
+    worst = std::min(
+        worst, shapeQuality(initial.nodes.x[t[0]], initial.nodes.x[t[1]], initial.nodes.x[t[2]]));
+  // A right triangle of legs h has 0.87; where the layer along a wall meets the lattice the
+  // worst triangles of these cases have 0.61-0.70; a sliver would be below 0.3.
+  EXPECT_GT(worst, 0.3);
+
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+  EXPECT_NE(solver.output.find("(0 step retries)"), std::string::npos) << solver.output;
+  EXPECT_NE(solver.output.find("particles removed   0 "), std::string::npos) << solver.output;
+  EXPECT_NE(solver.output.find("wall corrections 0;"), std::string::npos) << solver.output;
+
+  const auto times = listTimeFolders(c.dir());
+  ASSERT_EQ(times.size(), 11u);  // 0, 0.1, ..., 1
+  for (const TimeFolder& folder : times) {
+    const CaseState state = readTimeFolder(folder.path);
+    double speed = 0, pressureError = 0;
+    int freeBelowSurface = 0;
+    for (std::size_t i = 0; i < state.nodes.size(); ++i) {
+      if (state.nodes.isWall(i)) continue;
+      const double y = state.nodes.x[i].y();
+      speed = std::max(speed, state.nodes.u[i].norm());
+      pressureError = std::max(pressureError, std::abs(state.nodes.p[i] - rho * g * (H - y)));
+      if ((state.nodes.flags[i] & NodeFlag::freeSurface) && y < H - 1e-9 * H) ++freeBelowSurface;
+    }
+    EXPECT_EQ(freeBelowSurface, 0) << "t = " << folder.name;
+    EXPECT_LT(speed, 1e-3 * std::sqrt(g * H)) << "t = " << folder.name;
+    if (folder.value > 0) {  // 0/ holds no pressure yet
+      EXPECT_LT(pressureError, 0.01 * rho * g * H) << "t = " << folder.name;
+    }
+  }
+
+  const auto volume = CaseRunner::table(c.dir() / "postProcessing/volume/0/volume.dat");
+  ASSERT_FALSE(volume.empty());
+  double drift = 0;
+  for (const auto& row : volume) drift = std::max(drift, std::abs(row[2]));
+  EXPECT_LT(drift, 1e-3);
+}
+
+}  // namespace
+
+TEST(SlopingWalls, StillWaterBesideA30DegreeBank) { expectStillWater(bank(30), "30"); }
+TEST(SlopingWalls, StillWaterBesideA45DegreeBank) { expectStillWater(bank(45), "45"); }
+TEST(SlopingWalls, StillWaterBesideA60DegreeBank) { expectStillWater(bank(60), "60"); }
+TEST(SlopingWalls, StillWaterBesideA75DegreeBank) { expectStillWater(bank(75), "75"); }
+TEST(SlopingWalls, StillWaterInACircularBowl) { expectStillWater(bowl(), "bowl"); }
+TEST(SlopingWalls, StillWaterInATankRotated10Degrees) {
+  expectStillWater(rotatedTank(10), "rotated");
+}
