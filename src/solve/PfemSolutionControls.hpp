@@ -16,7 +16,9 @@
 //       remeshEveryStep  no;    // the classic PFEM choice; costs a triangulation per step
 //   }
 //   timeStepping { minDeltaT 1e-7; maxIncrease 1.2; }
-//   walls { clearance 0.05; }  // a particle never ends a step closer than clearance h to a wall
+//   walls { clearance 0.15; }  // a particle never ends a step closer than clearance h to a
+//                              // wall; more than minParticleDistance, or a particle the guard
+//                              // holds off a wall is removed at the next wall node it passes
 //   domain { min (-1 -1); max (2 2); } // particles leaving it are removed (default: the
 //                                      // walls' bounding box grown by a quarter of its size)
 //   volumeCorrection { active yes; relaxationSteps 3; }  // see solve/VolumeCorrection.hpp
@@ -58,7 +60,7 @@ struct VolumeCorrectionControls {
 struct PfemSolutionControls {
   RemeshingControls remeshing;
   TimeStepControls timeStepping;
-  double wallClearance = 0.05;
+  double wallClearance = 0.15;
   std::optional<DomainBox> domain;
   VolumeCorrectionControls volumeCorrection;
 

@@ -166,3 +166,69 @@ TEST(SlopingWalls, StillWaterInACircularBowl) { expectStillWater(bowl(), "bowl")
 TEST(SlopingWalls, StillWaterInATankRotated10Degrees) {
   expectStillWater(rotatedTank(10), "rotated");
 }
+
+// Moving water on a slope: the damBreak column (a = 0.05715 m, h = a/16) released against
+// the left wall of a tank whose bed ends 4a from it in a ramp rising at 30 degrees. The run
+// must lose no particle at a wall and retry few steps (measured: 10 of 546, none removed at a
+// wall, 1 spray particle leaving the domain), and the water must climb the ramp: its highest
+// point over the ramp, against the energy bound v^2/(2 g) of the front's speed v at the toe,
+// measured 1.11 (the water behind the front pushes it past the bound of a lone particle);
+// half the bound is what a front stopped by the no-slip ramp would fall short of.
+TEST(SlopingWalls, DamBreakClimbsA30DegreeRamp) {
+  const double a = 0.05715, toe = 4 * a, top = 4 * a;
+  const Vector crest(toe + top / std::tan(M_PI / 6), top);
+  CaseRunner c("damBreak", "ramp");
+  CaseRunner::write(c.dir() / "system/blockPfemMeshDict",
+                    "spacing " + std::to_string(a / 16) +
+                        ";\nwalls\n{\n    tank { type wall; points (" +
+                        points({{0, top}, {0, 0}, {toe, 0}, crest}) +
+                        "); }\n}\nbodies\n{\n    column { material water; shape box; min (0 0); "
+                        "max " +
+                        point({a, 2 * a}) + "; }\n}\n");
+  c.setEntry("system/controlDict", "endTime", "0.6");
+  std::string control = CaseRunner::read(c.dir() / "system/controlDict");
+  const std::size_t functions = control.find("functions");
+  ASSERT_NE(functions, std::string::npos);
+  control.insert(
+      control.find('{', functions) + 1,
+      "\n    runup { type frontPosition; material water; direction (0 1); region { min " +
+          point({toe, -1}) + "; max (10 10); } }\n");
+  CaseRunner::write(c.dir() / "system/controlDict", control);
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+
+  long steps = 0, retries = 0;
+  std::size_t removed = 0, leftDomain = 0, atWalls = 0;
+  const std::size_t end = solver.output.find("End of run");
+  ASSERT_NE(end, std::string::npos);
+  ASSERT_EQ(std::sscanf(solver.output.c_str() + solver.output.find("after", end),
+                        "after %ld steps (%ld step retries)", &steps, &retries),
+            2);
+  ASSERT_EQ(std::sscanf(solver.output.c_str() + solver.output.find("particles removed", end),
+                        "particles removed %zu (%zu left the domain, %zu met a wall node)",
+                        &removed, &leftDomain, &atWalls),
+            3);
+  EXPECT_EQ(atWalls, 0u) << solver.output;
+  EXPECT_LE(leftDomain, 2u);  // spray, 0.4% of the 512 particles
+  EXPECT_LE(retries, steps / 20) << solver.output;
+
+  // The front's speed when it reaches the toe: a straight line through the last 0.02 s.
+  const auto front = CaseRunner::table(c.dir() / "postProcessing/front/0/front.dat");
+  std::size_t atToe = 0;
+  while (atToe < front.size() && front[atToe][1] < toe) ++atToe;
+  ASSERT_LT(atToe, front.size());
+  double st = 0, sx = 0, stt = 0, stx = 0, n = 0;
+  for (const auto& row : front)
+    if (row[0] > front[atToe][0] - 0.02 && row[0] <= front[atToe][0]) {
+      st += row[0], sx += row[1], stt += row[0] * row[0], stx += row[0] * row[1], ++n;
+    }
+  const double speed = (n * stx - st * sx) / (n * stt - st * st);
+  double runup = 0;
+  for (const auto& row : CaseRunner::table(c.dir() / "postProcessing/runup/0/front.dat"))
+    if (std::isfinite(row[1])) runup = std::max(runup, row[1]);
+  const double bound = speed * speed / (2 * g);
+  std::printf("front speed at the toe %.3f m/s, highest run-up %.4f m, v^2/(2g) %.4f m\n", speed,
+              runup, bound);
+  EXPECT_GT(runup, 0.5 * bound);
+}

@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
     TimeSplit split;
     std::vector<double> remeshVolumeChange(state.nodes.materialNames.size(), 0.0);
     long steps = 0, remeshes = 0, iterations = 0, retries = 0, factorizations = 0;
-    std::size_t removed = 0, wallCorrections = 0, merged = 0, inserted = 0;
+    std::size_t removed = 0, removedAtWalls = 0, wallCorrections = 0, merged = 0, inserted = 0;
     bool connectivityChanged = true;
     // Each material's meshed area now: kept up to date by the remesh and after each step,
     // so that the volume correction, the audit and the remeshing share reuse one sum.
@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
       const SpacingReport spacing =
           mergeCloseParticles(state, controls.remeshing.minParticleDistance);
       merged += spacing.merged;
-      removed += spacing.removedAtWalls;
+      removedAtWalls += spacing.removedAtWalls;
       reorderNodes(state, spatialOrder(state.nodes.x));
       mesher.mesh(state.nodes, state.triangles);
       const std::size_t meshedNodes = state.nodes.size();
@@ -265,9 +265,10 @@ int main(int argc, char** argv) {
     std::printf("  nonlinear iterations %ld (%.2f per step), matrix factorizations %ld\n",
                 iterations, double(iterations) / std::max(steps, 1L), factorizations);
     std::printf(
-        "  particles removed   %zu (left the domain or met a wall node), merged %zu, "
+        "  particles removed   %zu (%zu left the domain, %zu met a wall node), merged %zu, "
         "added %zu, wall corrections %zu; %zu nodes at the end\n",
-        removed, merged, inserted, wallCorrections, state.nodes.size());
+        removed + removedAtWalls, removed, removedAtWalls, merged, inserted, wallCorrections,
+        state.nodes.size());
     for (std::size_t m = 0; m < audit.names().size(); ++m)
       std::printf(
           "  volume drift %-10s max %.3e  final %+.3e  (|V - V0|/V0), of which "
