@@ -42,6 +42,12 @@ std::string point(const Vector& p) {
   return text;
 }
 
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", value);
+  return text;
+}
+
 std::string points(const std::vector<Vector>& list) {
   std::string s;
   for (const Vector& p : list) s += point(p) + " ";
@@ -105,7 +111,7 @@ void expectStillWater(const Geometry& geometry, const std::string& tag) {
   for (const auto& [name, line] : geometry.walls)
     walls += "    " + name + " { type wall; points (" + points(line) + "); }\n";
   CaseRunner::write(c.dir() / "system/blockPfemMeshDict",
-                    "spacing " + std::to_string(spacing) + ";\nwalls\n{\n" + walls +
+                    "spacing " + number(spacing) + ";\nwalls\n{\n" + walls +
                         "}\nbodies\n{\n    water { material water; shape polygon; points (" +
                         points(geometry.water) + "); }\n}\n");
   const auto mesh = c.run("blockPfemMesh");
@@ -179,8 +185,7 @@ TEST(SlopingWalls, DamBreakClimbsA30DegreeRamp) {
   const Vector crest(toe + top / std::tan(M_PI / 6), top);
   CaseRunner c("damBreak", "ramp");
   CaseRunner::write(c.dir() / "system/blockPfemMeshDict",
-                    "spacing " + std::to_string(a / 16) +
-                        ";\nwalls\n{\n    tank { type wall; points (" +
+                    "spacing " + number(a / 16) + ";\nwalls\n{\n    tank { type wall; points (" +
                         points({{0, top}, {0, 0}, {toe, 0}, crest}) +
                         "); }\n}\nbodies\n{\n    column { material water; shape box; min (0 0); "
                         "max " +
