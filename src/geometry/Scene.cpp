@@ -28,6 +28,25 @@ std::string joined(const std::vector<std::string>& words) {
   return s;
 }
 
+// Sizes blockPfemMesh refuses before allocating anything: a case the machine could not run
+// (the solver needs about 1 kB per node; 24 GB hold some 2e7 nodes), or a lattice over a
+// body's bounding box whose marks alone would not fit.
+constexpr double maxNodes = 2e7;
+constexpr double maxLatticePoints = 2e8;
+// Coordinates beyond this many spacings from the origin: lattice and cell indices would no
+// longer be exact in 64-bit integers and doubles (and no case is that large).
+constexpr double maxCoordinateInSpacings = 1e12;
+
+void checkCoordinates(const Dictionary& dict, const std::string& key,
+                      const std::vector<Vector>& points, double h) {
+  for (const Vector& p : points)
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > maxCoordinateInSpacings * h)
+      dict.error(key, "the point " + format(p) + " is " + number(p.cwiseAbs().maxCoeff() / h) +
+                          " spacings h = " + number(h) + " from the origin, more than " +
+                          number(maxCoordinateInSpacings) +
+                          ": a coordinate or the spacing is wrong");
+}
+
 // A spacing entry must be a positive length.
 double readSpacing(const Dictionary& dict, const std::string& key) {
   const double h = dict.get<double>(key);
@@ -69,6 +88,14 @@ Wall readWall(const Dictionary& dict, const std::string& name,
     if (wall.segmentStart(s) == wall.segmentEnd(s))
       dict.error("points", "segment " + std::to_string(s) + " has zero length (point " +
                                format(wall.segmentStart(s)) + " repeated)");
+  checkCoordinates(dict, "points", wall.points, wall.spacing);
+  double nodes = 0;
+  for (std::size_t s = 0; s < wall.segmentCount(); ++s)
+    nodes += (wall.segmentEnd(s) - wall.segmentStart(s)).norm() / wall.spacing;
+  if (nodes > maxNodes)
+    dict.error("spacing", "wall '" + name + "' would have " + number(nodes) +
+                              " nodes at spacing h = " + number(wall.spacing) + ", more than the " +
+                              number(maxNodes) + " a case can hold; make h larger");
   return wall;
 }
 
@@ -128,6 +155,15 @@ Body readBody(const Dictionary& dict, const std::string& name,
     if (signedArea(body.boundary) == 0.0) dict.error("points", "the polygon has no area");
     if (signedArea(body.boundary) < 0.0) std::reverse(body.boundary.begin(), body.boundary.end());
   }
+  checkCoordinates(dict, body.shape == BodyShape::box ? "max" : "points", body.boundary,
+                   body.spacing);
+  const BoundingBox box = boundingBox(body.boundary);
+  const double lattice = ((box.max.x() - box.min.x()) / body.spacing + 1) *
+                         ((box.max.y() - box.min.y()) / body.spacing + 1);
+  if (lattice > maxLatticePoints || body.area() / (body.spacing * body.spacing) > maxNodes)
+    dict.error("spacing", "body '" + name + "' would need " + number(lattice) +
+                              " lattice points at spacing h = " + number(body.spacing) +
+                              " (a case holds " + number(maxNodes) + " nodes); make h larger");
   return body;
 }
 

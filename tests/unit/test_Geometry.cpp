@@ -497,6 +497,19 @@ TEST(SceneRead, BadEntriesNameTheirKeyPath) {
        "material water; " +
            box + " } }",
        "walls/w/points | "},
+      // Sizes no machine could mesh, refused before any allocation (issue 12, rows 4 and 5).
+      {body("material water; " + box + " spacing 1e-7;"), "bodies/b/spacing | "},
+      {body("material water; " + box + " spacing 1e-300;"), "bodies/b/max | "},
+      {"spacing 0.005; walls { w { type wall; points ((0 0) (1e6 0)); } }\nbodies { b { "
+       "material water; " +
+           box + " } }",
+       "walls/w/spacing | "},
+      {"spacing 0.1; walls { w { type wall; points ((0 0) (1e100 0)); } }\nbodies { b { "
+       "material water; " +
+           box + " } }",
+       "walls/w/points | "},
+      {body("material water; shape polygon; points ((0 0) (1e100 0) (0 1));"),
+       "bodies/b/points | "},
   };
   for (const Case& c : cases) {
     const std::string error = readError(c.text);
