@@ -29,22 +29,20 @@ ParticleMotion::ParticleMotion(const CaseState& state, double clearance,
                                std::optional<DomainBox> domain)
     : clearance_(clearance) {
   buildWallIndex(state);
-  if (domain) {
-    domain_ = *domain;
-  } else {
-    // Default: the walls' bounding box (or the nodes' when there are no walls), grown by
-    // a quarter of its size on every side.
-    Vector lo = Vector::Constant(1e300), hi = Vector::Constant(-1e300);
-    const Nodes& n = state.nodes;
-    const bool haveWalls = !walls_.empty();
-    for (std::size_t i = 0; i < n.size(); ++i)
-      if (n.isWall(i) || !haveWalls) {
-        lo = lo.cwiseMin(n.x[i]);
-        hi = hi.cwiseMax(n.x[i]);
-      }
-    const Vector margin = 0.25 * (hi - lo).cwiseMax(Vector::Constant(1e-12));
-    domain_ = {lo - margin, hi + margin};
-  }
+  domain_ = domain ? *domain : defaultDomain(state);
+}
+
+DomainBox ParticleMotion::defaultDomain(const CaseState& state) {
+  Vector lo = Vector::Constant(1e300), hi = Vector::Constant(-1e300);
+  const Nodes& n = state.nodes;
+  const bool haveWalls = !state.wallSegments.empty();
+  for (std::size_t i = 0; i < n.size(); ++i)
+    if (n.isWall(i) || !haveWalls) {
+      lo = lo.cwiseMin(n.x[i]);
+      hi = hi.cwiseMax(n.x[i]);
+    }
+  const Vector margin = 0.25 * (hi - lo).cwiseMax(Vector::Constant(1e-12));
+  return {lo - margin, hi + margin};
 }
 
 void ParticleMotion::buildWallIndex(const CaseState& state) {

@@ -27,6 +27,10 @@ class ParticleMotion {
   MotionReport move(CaseState& state, double dt);
   const DomainBox& domain() const { return domain_; }
 
+  // The domain when pfemSolution gives none: the walls' bounding box (the nodes' when there
+  // are no walls) grown by a quarter of its size on every side.
+  static DomainBox defaultDomain(const CaseState& state);
+
  private:
   void buildWallIndex(const CaseState& state);
   bool keepOffWalls(Vector& x, const Vector& from, Vector& u, double h) const;

@@ -23,6 +23,7 @@
 #include "mesh/AlphaShapeMesher.hpp"
 #include "mesh/RemeshCriterion.hpp"
 #include "post/VolumeAudit.hpp"
+#include "solve/ParticleMotion.hpp"
 
 namespace fs = std::filesystem;
 using namespace pfem;
@@ -49,6 +50,44 @@ Alpha initialAlpha(const fs::path& caseDir, const Scene& scene) {
   const double value = remeshing->get<double>("alpha");
   if (!(value > 0.0)) remeshing->error("alpha", "alpha must be > 0 (typically 1.2-1.4)");
   return {value, "system/pfemSolution remeshing/alpha"};
+}
+
+// The box outside which the solver removes particles: system/pfemSolution's `domain` if
+// given (only that entry is read here), else the solver's default from the walls.
+DomainBox solverDomain(const fs::path& caseDir, const CaseState& state) {
+  const fs::path solution = caseDir / "system" / "pfemSolution";
+  if (fs::exists(solution)) {
+    const Dictionary dict = Dictionary::fromFile(solution);
+    if (const Dictionary* d = dict.findDict("domain"))
+      return DomainBox{d->get<Vector>("min"), d->get<Vector>("max")};
+  }
+  return ParticleMotion::defaultDomain(state);
+}
+
+// A body with particles outside the domain would lose them at the first step: refused,
+// naming the body, before anything is written.
+void checkBodiesInDomain(const Scene& scene, const PlacedNodes& placed, const CaseState& state,
+                         const DomainBox& domain) {
+  std::size_t next = 0;
+  for (std::size_t n : placed.wallNodesPerPatch) next += n;
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+    std::size_t outside = 0;
+    for (std::size_t k = 0; k < placed.particlesPerBody[b]; ++k)
+      outside += !domain.contains(state.nodes.x[next + k]);
+    if (outside > 0) {
+      std::ostringstream box;
+      box << "(" << domain.min.x() << " " << domain.min.y() << ") to (" << domain.max.x() << " "
+          << domain.max.y() << ")";
+      const Body& body = scene.bodies[b];
+      throw InputError(body.where, body.keyPath,
+                       std::to_string(outside) + " of the " +
+                           std::to_string(placed.particlesPerBody[b]) + " particles of body '" +
+                           body.name + "' lie outside the domain " + box.str() +
+                           ", where the solver removes them; move the body, or give "
+                           "system/pfemSolution a domain { min ...; max ...; } that holds it");
+    }
+    next += placed.particlesPerBody[b];
+  }
 }
 
 std::string fixed(double value, int precision = 6) {
@@ -152,6 +191,7 @@ int blockPfemMesh(int argc, char** argv) {
   for (const Body& body : scene.bodies)
     elastic = elastic || transport.materials[body.materialIndex].shearModulus.has_value();
   if (elastic) state.nodes.elasticStress.assign(state.nodes.size(), {0.0, 0.0, 0.0});
+  checkBodiesInDomain(scene, placed, state, solverDomain(caseDir, state));
   const double placeSeconds = clock.seconds();
 
   // 3. The initial mesh.
