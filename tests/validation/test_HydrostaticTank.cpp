@@ -44,4 +44,11 @@ TEST(HydrostaticTank, PressureIsHydrostaticAndWaterStaysAtRest) {
   double drift = 0;
   for (const auto& row : volume) drift = std::max(drift, std::abs(row[2]));
   EXPECT_LT(drift, 1e-3);
+
+  // The wave gauges (at the left wall, x = L/4 and L/2) read H within h/4 at every step.
+  const auto gauges = CaseRunner::table(c.dir() / "postProcessing/gauges/0/elevation.dat");
+  ASSERT_GT(gauges.size(), 50u);
+  for (const auto& row : gauges)
+    for (std::size_t k = 1; k < row.size(); ++k)
+      EXPECT_NEAR(row[k], H, 0.25 * 0.01) << "gauge " << k << ", t = " << row[0];
 }

@@ -160,6 +160,19 @@ void expectStillWater(const Geometry& geometry, const std::string& tag) {
   double drift = 0;
   for (const auto& row : volume) drift = std::max(drift, std::abs(row[2]));
   EXPECT_LT(drift, 1e-3);
+
+  // The tutorial's wave gauges (x = 0.05 over the bed of every case here, and over the bank
+  // and near the waterline where those are wet) read H within h/4 at every step.
+  const auto gauges = CaseRunner::table(c.dir() / "postProcessing/gauges/0/elevation.dat");
+  ASSERT_FALSE(gauges.empty());
+  for (const auto& row : gauges) {
+    ASSERT_TRUE(std::isfinite(row[1])) << "the gauge over the bed is dry at t = " << row[0];
+    for (std::size_t k = 1; k < row.size(); ++k) {
+      if (std::isfinite(row[k])) {
+        EXPECT_NEAR(row[k], H, 0.25 * spacing) << "t = " << row[0];
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "support/CaseRunner.hpp"
 #include "support/DampedOscillation.hpp"
@@ -46,4 +47,23 @@ TEST(SloshingTank, PeriodMatchesLinearTheory) {
   const double period = 2 * M_PI / fit.omega, theory = 2 * M_PI / omega;
   RecordProperty("period", std::to_string(period));
   EXPECT_NEAR(period, theory, 0.03 * theory) << "period " << period << " s, theory " << theory;
+
+  // The wave gauge at the left wall (x = h/2, src/post/SurfaceElevation.hpp) sees the same
+  // mode: its fitted period within 1% of the centroid's, and the fitted amplitude at t = 0
+  // within 5% of the initial elevation there above the mean depth, A = 15 mm.
+  const auto gauges = CaseRunner::table(c.dir() / "postProcessing/gauges/0/elevation.dat");
+  ASSERT_GT(gauges.size(), 50u);
+  std::vector<double> tg, eta;
+  for (const auto& r : gauges) {
+    tg.push_back(r[0]);
+    eta.push_back(r[1]);
+  }
+  const auto wall = pfem::test::fitDampedOscillation(tg, eta, omega);
+  const double wallPeriod = 2 * M_PI / wall.omega;
+  RecordProperty("wallGaugePeriod", std::to_string(wallPeriod));
+  std::printf("centroid period %.4f s, wall gauge period %.4f s, amplitude %.2f mm, mean %.4f m\n",
+              period, wallPeriod, 1e3 * wall.amplitude, wall.mean);
+  EXPECT_NEAR(wallPeriod, period, 0.01 * period) << "gauge " << wallPeriod << " s";
+  EXPECT_NEAR(wall.amplitude, 0.015, 0.05 * 0.015) << "gauge amplitude " << wall.amplitude;
+  EXPECT_NEAR(wall.mean, depth, 0.1 * 0.015);
 }

@@ -1,0 +1,72 @@
+#include "post/Runup.hpp"
+
+#include <cstdio>
+#include <limits>
+
+namespace pfem {
+
+namespace {
+
+constexpr double none = -std::numeric_limits<double>::infinity();
+
+Polygon readRegion(const Dictionary& dict) {
+  const Dictionary& region = dict.subDict("region");
+  if (region.found("points")) {
+    region.checkKeys({"points"});
+    Polygon polygon = region.get<std::vector<Vector>>("points");
+    if (polygon.size() < 3 || findSelfIntersection(polygon) || signedArea(polygon) == 0.0)
+      region.error("points", "expected a simple polygon with an area, its points in order");
+    return polygon;
+  }
+  region.checkKeys({"min", "max"});
+  const Vector low = region.get<Vector>("min"), high = region.get<Vector>("max");
+  if (!(high.array() > low.array()).all())
+    region.error("max", "expected max above min in every direction");
+  return {low, {high.x(), low.y()}, high, {low.x(), high.y()}};
+}
+
+}  // namespace
+
+double runupElevation(const Nodes& nodes, int material, const Polygon& region, bool countIsolated) {
+  const BoundingBox box = boundingBox(region);
+  double top = none;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (nodes.isWall(i) || nodes.material[i] != material) continue;
+    if (!countIsolated && (nodes.flags[i] & NodeFlag::isolated)) continue;
+    const Vector& x = nodes.x[i];
+    if (x.y() <= top || (x.array() < box.min.array()).any() || (x.array() > box.max.array()).any())
+      continue;
+    if (locatePoint(x, region, 0.0) != PointLocation::outside) top = x.y();
+  }
+  return top;
+}
+
+Runup::Runup(const std::string& name, const Dictionary& dict, const FunctionContext& context)
+    : material_(functionMaterial(dict, context)),
+      region_(readRegion(dict)),
+      countIsolated_(!dict.getOrDefault<bool>("ignoreIsolated", true)),
+      file_(postProcessingFile(context.caseDir, name, context.startTimeName, "runup.dat"),
+            {"time", "elevation", "maximum", "timeOfMaximum"},
+            {"Run-up of '" + dict.get<std::string>("material") +
+             "': the highest particle in the region [m] (" +
+             (countIsolated_ ? "isolated ones included" : "particles in the mesh") +
+             "), the maximum so far [m] and its time [s]; -inf: none in the region"}),
+      last_(none),
+      maximum_(none),
+      timeOfMaximum_(std::numeric_limits<double>::quiet_NaN()) {
+  dict.checkKeys({"type", "material", "region", "ignoreIsolated"});
+}
+
+void Runup::execute(const CaseState& state) {
+  last_ = runupElevation(state.nodes, material_, region_, countIsolated_);
+  if (last_ > maximum_) maximum_ = last_, timeOfMaximum_ = state.time;
+  file_.append({state.time, last_, maximum_, timeOfMaximum_});
+}
+
+std::string Runup::progress() const {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "runup %.4g", last_);
+  return buffer;
+}
+
+}  // namespace pfem

@@ -1,0 +1,35 @@
+#pragma once
+// Wave gauges: the free-surface elevation of a material at fixed positions x over time.
+// At a gauge x the elevation is the highest point, on the vertical line through x, of the
+// material's meshed region: the top of the material's triangles that the line crosses (a
+// triangle is the material's when at least half of its particles are). For water at rest
+// it is the still-water level exactly; under a breaking wave it is the crest, spray in the
+// mesh included; -infinity where the line meets none of the material (a dry gauge).
+//
+//   gauges { type surfaceElevation; material water; x (0.1 0.2 0.3); }
+//
+// Writes postProcessing/<name>/<startTime>/elevation.dat: time and one column per gauge [m].
+#include "post/DataFile.hpp"
+#include "post/FunctionObject.hpp"
+
+namespace pfem {
+
+// The elevation at each of `gauges` (see above).
+std::vector<double> surfaceElevation(const Nodes& nodes, const std::vector<Triangle>& triangles,
+                                     int material, const std::vector<double>& gauges);
+
+class SurfaceElevation : public FunctionObject {
+ public:
+  SurfaceElevation(const std::string& name, const Dictionary& dict, const FunctionContext& context);
+  void execute(const CaseState& state) override;
+  void flush() const override { file_.flush(); }
+  std::string progress() const override;
+
+ private:
+  int material_;
+  std::vector<double> gauges_;
+  DataFile file_;
+  std::vector<double> last_;
+};
+
+}  // namespace pfem
