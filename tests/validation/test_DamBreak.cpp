@@ -39,4 +39,17 @@ TEST(DamBreak, FrontFollowsMartinMoyceAndVolumeIsKept) {
   double drift = 0;
   for (const auto& row : volume) drift = std::max(drift, std::abs(row[2]));
   EXPECT_LT(drift, 0.01);
+
+  // The residual column at the back wall (the tutorial's `residual` gauge, h/2 from it):
+  // 2a at the start, and only draining until t = 0.2 s (the surge reaches the far wall at
+  // T = 3.3 and its reflection is not back by then): no sample above the one before by more
+  // than h/4 (a remesh moves the top particle by a fraction of h), and lower at the end.
+  const double a = 0.05715, h = a / 16;
+  const auto residual = CaseRunner::table(c.dir() / "postProcessing/residual/0/elevation.dat");
+  ASSERT_GT(residual.size(), 50u);
+  EXPECT_NEAR(residual.front()[1], 2 * a, 0.25 * h);
+  for (std::size_t k = 1; k < residual.size(); ++k)
+    EXPECT_LE(residual[k][1], residual[k - 1][1] + 0.25 * h) << "t = " << residual[k][0];
+  EXPECT_LT(residual.back()[1], 1.5 * a);
+  EXPECT_GT(residual.back()[1], 0.0);
 }

@@ -120,3 +120,27 @@ fig.savefig(output, dpi=110)
 print(f"front error: raw {100 * c['raw']:.2f}%, after delay dT = {c['delay']:.3f}: "
       f"{100 * c['delayed']:.2f}%")
 print("wrote", output)
+
+# The residual column: the gauge at the back wall (h/2 from it, the `residual`
+# surfaceElevation function of system/controlDict), as H / (2a) against T, in
+# residualHeight.png.
+gauge_files = glob.glob(os.path.join(case, "postProcessing", "residual", "*", "elevation.dat"))
+if gauge_files:
+    rows = np.concatenate([np.loadtxt(f, ndmin=2) for f in gauge_files])
+    rows = rows[np.argsort(rows[:, 0])]
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(rows[:, 0] * time_scale, rows[:, 1] / (2 * a), "-", color="tab:blue", lw=1.5,
+            label="pfemFoam: water height at the back wall, H / 2a")
+    ax.set_xlabel(r"$T = t\,\sqrt{2g/a}$")
+    ax.set_ylabel(r"$H / 2a$")
+    ax.set_ylim(0, 1.05)
+    ax.grid(True, lw=0.4, alpha=0.6)
+    ax.legend(loc="upper right", fontsize=9)
+    ax.set_title(f"residual column at the back wall: H / 2a = {rows[-1, 1] / (2 * a):.3f} "
+                 f"at T = {rows[-1, 0] * time_scale:.2f}")
+    fig.tight_layout()
+    output = os.path.join(case, "residualHeight.png")
+    fig.savefig(output, dpi=110)
+    print(f"residual column at the back wall: H / 2a = {rows[-1, 1] / (2 * a):.3f} "
+          f"at T = {rows[-1, 0] * time_scale:.2f}")
+    print("wrote", output)
