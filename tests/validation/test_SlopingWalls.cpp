@@ -33,7 +33,8 @@ constexpr double rho = 1000, g = 9.81, H = 0.1, spacing = 0.005;
 
 struct Geometry {
   std::vector<std::pair<std::string, std::vector<Vector>>> walls;  // name, polyline
-  Polygon water;                                                   // below y = H
+  Polygon water;                                                   // below y = depth
+  double depth = H, h = spacing;                                   // [m]
 };
 
 std::string point(const Vector& p) {
@@ -107,11 +108,12 @@ Geometry rotatedTank(double degrees) {
 
 void expectStillWater(const Geometry& geometry, const std::string& tag) {
   CaseRunner c("slopingTank", tag);
+  const double depth = geometry.depth;
   std::string walls;
   for (const auto& [name, line] : geometry.walls)
     walls += "    " + name + " { type wall; points (" + points(line) + "); }\n";
   CaseRunner::write(c.dir() / "system/blockPfemMeshDict",
-                    "spacing " + number(spacing) + ";\nwalls\n{\n" + walls +
+                    "spacing " + number(geometry.h) + ";\nwalls\n{\n" + walls +
                         "}\nbodies\n{\n    water { material water; shape polygon; points (" +
                         points(geometry.water) + "); }\n}\n");
   const auto mesh = c.run("blockPfemMesh");
@@ -145,13 +147,14 @@ void expectStillWater(const Geometry& geometry, const std::string& tag) {
       if (state.nodes.isWall(i)) continue;
       const double y = state.nodes.x[i].y();
       speed = std::max(speed, state.nodes.u[i].norm());
-      pressureError = std::max(pressureError, std::abs(state.nodes.p[i] - rho * g * (H - y)));
-      if ((state.nodes.flags[i] & NodeFlag::freeSurface) && y < H - 1e-9 * H) ++freeBelowSurface;
+      pressureError = std::max(pressureError, std::abs(state.nodes.p[i] - rho * g * (depth - y)));
+      if ((state.nodes.flags[i] & NodeFlag::freeSurface) && y < depth - 1e-9 * depth)
+        ++freeBelowSurface;
     }
     EXPECT_EQ(freeBelowSurface, 0) << "t = " << folder.name;
-    EXPECT_LT(speed, 1e-3 * std::sqrt(g * H)) << "t = " << folder.name;
+    EXPECT_LT(speed, 1e-3 * std::sqrt(g * depth)) << "t = " << folder.name;
     if (folder.value > 0) {  // 0/ holds no pressure yet
-      EXPECT_LT(pressureError, 0.01 * rho * g * H) << "t = " << folder.name;
+      EXPECT_LT(pressureError, 0.01 * rho * g * depth) << "t = " << folder.name;
     }
   }
 
@@ -169,10 +172,26 @@ void expectStillWater(const Geometry& geometry, const std::string& tag) {
     ASSERT_TRUE(std::isfinite(row[1])) << "the gauge over the bed is dry at t = " << row[0];
     for (std::size_t k = 1; k < row.size(); ++k) {
       if (std::isfinite(row[k])) {
-        EXPECT_NEAR(row[k], H, 0.25 * spacing) << "t = " << row[0];
+        EXPECT_NEAR(row[k], depth, 0.25 * geometry.h) << "t = " << row[0];
       }
     }
   }
+}
+
+// The section of Gilbert Inlet (Lituya Bay) at full scale: 122 m of water between a 45
+// degree slide ramp and a 45 degree headland 1342 m apart at the surface, h = 8 m (2300
+// particles): nothing in the treatment of walls may depend on the laboratory's scale
+// (rho g H = 1.2 MPa here).
+Geometry reservoir() {
+  Geometry geometry;
+  const double depth = 122, toe = 122, bedEnd = 1220;
+  geometry.walls = {{"ramp", {{-400, 522}, {toe, 0}}},
+                    {"bed", {{toe, 0}, {bedEnd, 0}}},
+                    {"headland", {{bedEnd, 0}, {bedEnd + 600, 600}}}};
+  geometry.water = {{toe, 0}, {bedEnd, 0}, {bedEnd + depth, depth}, {0, depth}};
+  geometry.depth = depth;
+  geometry.h = 8;
+  return geometry;
 }
 
 }  // namespace
@@ -249,4 +268,8 @@ TEST(SlopingWalls, DamBreakClimbsA30DegreeRamp) {
   std::printf("front speed at the toe %.3f m/s, highest run-up %.4f m, v^2/(2g) %.4f m\n", speed,
               runup, bound);
   EXPECT_GT(runup, 0.5 * bound);
+}
+
+TEST(SlopingWalls, StillWaterInAReservoirAtFullScale) {
+  expectStillWater(reservoir(), "reservoir");
 }
