@@ -1,6 +1,6 @@
 // Water at rest beside walls off the particle lattice (tutorials/slopingTank and variants):
-// banks at 30, 45, 60 and 75 degrees, a circular bowl, and a rectangular tank rotated 10
-// degrees against the axes. For 1 s: max |u| < 1e-3 sqrt(g H), |p - rho g (H - y)| < 1% of
+// banks at 30, 45, 60 and 75 degrees, a circular bowl, a rectangular tank rotated 10 degrees
+// against the axes, and a reservoir at full scale. For 1 s: max |u| < 1e-3 sqrt(g H), |p - rho g (H - y)| < 1% of
 // rho g H at every particle, no particle removed, no wall correction, no step retried, and a
 // raw volume drift (volume correction off) below 0.1%; the initial mesh covers the water's
 // polygon to within 1%, has no sliver, and no particle below the surface is a free-surface
@@ -10,6 +10,7 @@
 // stabilization vanishes on the hydrostatic state is exact here on any mesh, provided the
 // free surface (p = 0) is only where the surface is, and ends on each wall at its own level;
 // what the tests guard is exactly that, so the measured errors are at round-off (1e-12).
+// The last test is moving water on a slope: a dam break onto a 30 degree ramp.
 #include <gtest/gtest.h>
 
 #include <cmath>
