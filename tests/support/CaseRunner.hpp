@@ -3,6 +3,8 @@
 // dictionaries, run the built applications on it and read what they wrote.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +89,19 @@ class CaseRunner {
   static void write(const fs::path& file, const std::string& text) {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     out << text;
+  }
+
+  // Column k of a table.
+  static std::vector<double> column(const std::vector<std::vector<double>>& rows, std::size_t k) {
+    std::vector<double> values;
+    for (const auto& row : rows) values.push_back(row.at(k));
+    return values;
+  }
+  // The largest |value| in column k of a table (0 for none).
+  static double maxAbs(const std::vector<std::vector<double>>& rows, std::size_t k) {
+    double largest = 0;
+    for (const auto& row : rows) largest = std::max(largest, std::abs(row.at(k)));
+    return largest;
   }
 
   // Columns of a postProcessing .dat file ('#' lines skipped).

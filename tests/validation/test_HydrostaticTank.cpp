@@ -41,9 +41,7 @@ TEST(HydrostaticTank, PressureIsHydrostaticAndWaterStaysAtRest) {
 
   const auto volume = CaseRunner::table(c.dir() / "postProcessing/volume/0/volume.dat");
   ASSERT_FALSE(volume.empty());
-  double drift = 0;
-  for (const auto& row : volume) drift = std::max(drift, std::abs(row[2]));
-  EXPECT_LT(drift, 1e-3);
+  EXPECT_LT(CaseRunner::maxAbs(volume, 2), 1e-3);
 
   // The wave gauges (at the left wall, x = L/4 and L/2) read H within h/4 at every step.
   const auto gauges = CaseRunner::table(c.dir() / "postProcessing/gauges/0/elevation.dat");

@@ -1,9 +1,9 @@
 // Water at rest beside walls off the particle lattice (tutorials/slopingTank and variants):
 // banks at 30, 45, 60 and 75 degrees, a circular bowl, a rectangular tank rotated 10 degrees
-// against the axes, and a reservoir at full scale. For 1 s: max |u| < 1e-3 sqrt(g H), |p - rho g (H - y)| < 1% of
-// rho g H at every particle, no particle removed, no wall correction, no step retried, and a
-// raw volume drift (volume correction off) below 0.1%; the initial mesh covers the water's
-// polygon to within 1%, has no sliver, and no particle below the surface is a free-surface
+// against the axes, and a reservoir at full scale. For 1 s: max |u| < 1e-3 sqrt(g H), |p - rho g (H
+// - y)| < 1% of rho g H at every particle, no particle removed, no wall correction, no step
+// retried, and a raw volume drift (volume correction off) below 0.1%; the initial mesh covers the
+// water's polygon to within 1%, has no sliver, and no particle below the surface is a free-surface
 // particle, at t = 0 or in any later folder (after the remeshes).
 //
 // The tolerances are those of tests/validation/test_HydrostaticTank.cpp. A P1/P1 scheme whose
@@ -161,9 +161,7 @@ void expectStillWater(const Geometry& geometry, const std::string& tag) {
 
   const auto volume = CaseRunner::table(c.dir() / "postProcessing/volume/0/volume.dat");
   ASSERT_FALSE(volume.empty());
-  double drift = 0;
-  for (const auto& row : volume) drift = std::max(drift, std::abs(row[2]));
-  EXPECT_LT(drift, 1e-3);
+  EXPECT_LT(CaseRunner::maxAbs(volume, 2), 1e-3);
 
   // The tutorial's wave gauges (x = 0.05 over the bed of every case here, and over the bank
   // and near the waterline where those are wet) read H within h/4 at every step.

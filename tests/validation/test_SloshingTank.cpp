@@ -28,11 +28,7 @@ TEST(SloshingTank, PeriodMatchesLinearTheory) {
 
   const auto rows = CaseRunner::table(c.dir() / "postProcessing/centre/0/centreOfMass.dat");
   ASSERT_GT(rows.size(), 50u);
-  std::vector<double> t, x;
-  for (const auto& r : rows) {
-    t.push_back(r[0]);
-    x.push_back(r[1]);
-  }
+  const std::vector<double> t = CaseRunner::column(rows, 0), x = CaseRunner::column(rows, 1);
   const double g = 9.81, L = 0.4, depth = 0.2, k = M_PI / L;
   const double omega = std::sqrt(g * k * std::tanh(k * depth));
   const auto fit = pfem::test::fitDampedOscillation(t, x, omega);
@@ -53,12 +49,8 @@ TEST(SloshingTank, PeriodMatchesLinearTheory) {
   // within 5% of the initial elevation there above the mean depth, A = 15 mm.
   const auto gauges = CaseRunner::table(c.dir() / "postProcessing/gauges/0/elevation.dat");
   ASSERT_GT(gauges.size(), 50u);
-  std::vector<double> tg, eta;
-  for (const auto& r : gauges) {
-    tg.push_back(r[0]);
-    eta.push_back(r[1]);
-  }
-  const auto wall = pfem::test::fitDampedOscillation(tg, eta, omega);
+  const auto wall = pfem::test::fitDampedOscillation(CaseRunner::column(gauges, 0),
+                                                     CaseRunner::column(gauges, 1), omega);
   const double wallPeriod = 2 * M_PI / wall.omega;
   RecordProperty("wallGaugePeriod", std::to_string(wallPeriod));
   std::printf("centroid period %.4f s, wall gauge period %.4f s, amplitude %.2f mm, mean %.4f m\n",

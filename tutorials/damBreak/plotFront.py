@@ -70,12 +70,12 @@ def read_comparison(path):
     return table, numbers
 
 
-def read_front(case, function):
-    """Every postProcessing/FUNCTION/<startTime>/front.dat merged in time order (a restarted
+def read_front(case, function, name="front.dat"):
+    """Every postProcessing/FUNCTION/<startTime>/NAME merged in time order (a restarted
     run writes a folder of its own); -inf (no meshed particle) is dropped."""
-    files = glob.glob(os.path.join(case, "postProcessing", function, "*", "front.dat"))
+    files = glob.glob(os.path.join(case, "postProcessing", function, "*", name))
     if not files:
-        fail(f"no {os.path.join(case, 'postProcessing', function, '*', 'front.dat')}")
+        fail(f"no {os.path.join(case, 'postProcessing', function, '*', name)}")
     curve = {}
     for path in files:
         for t, x in np.loadtxt(path, ndmin=2):
@@ -124,23 +124,21 @@ print("wrote", output)
 # The residual column: the gauge at the back wall (h/2 from it, the `residual`
 # surfaceElevation function of system/controlDict), as H / (2a) against T, in
 # residualHeight.png.
-gauge_files = glob.glob(os.path.join(case, "postProcessing", "residual", "*", "elevation.dat"))
-if gauge_files:
-    rows = np.concatenate([np.loadtxt(f, ndmin=2) for f in gauge_files])
-    rows = rows[np.argsort(rows[:, 0])]
+if glob.glob(os.path.join(case, "postProcessing", "residual", "*", "elevation.dat")):
+    t, height = read_front(case, "residual", "elevation.dat")
     fig, ax = plt.subplots(figsize=(8, 4))
-    ax.plot(rows[:, 0] * time_scale, rows[:, 1] / (2 * a), "-", color="tab:blue", lw=1.5,
+    ax.plot(t * time_scale, height / (2 * a), "-", color="tab:blue", lw=1.5,
             label="pfemFoam: water height at the back wall, H / 2a")
     ax.set_xlabel(r"$T = t\,\sqrt{2g/a}$")
     ax.set_ylabel(r"$H / 2a$")
     ax.set_ylim(0, 1.05)
     ax.grid(True, lw=0.4, alpha=0.6)
     ax.legend(loc="upper right", fontsize=9)
-    ax.set_title(f"residual column at the back wall: H / 2a = {rows[-1, 1] / (2 * a):.3f} "
-                 f"at T = {rows[-1, 0] * time_scale:.2f}")
+    ax.set_title(f"residual column at the back wall: H / 2a = {height[-1] / (2 * a):.3f} "
+                 f"at T = {t[-1] * time_scale:.2f}")
     fig.tight_layout()
     output = os.path.join(case, "residualHeight.png")
     fig.savefig(output, dpi=110)
-    print(f"residual column at the back wall: H / 2a = {rows[-1, 1] / (2 * a):.3f} "
-          f"at T = {rows[-1, 0] * time_scale:.2f}")
+    print(f"residual column at the back wall: H / 2a = {height[-1] / (2 * a):.3f} "
+          f"at T = {t[-1] * time_scale:.2f}")
     print("wrote", output)
