@@ -24,6 +24,10 @@ struct ControlDict {
   double maxDeltaT = 1e300;
   const Dictionary* functions = nullptr;  // the functions { } sub-dictionary, if any
 
+  // Whether a run at `time` has steps left: before endTime, with a margin far below any
+  // step so that a step landing on endTime ends the run despite round-off.
+  bool running(double time) const { return time < endTime * (1 - 1e-12); }
+
   // Reads and checks (unknown keys, endTime > startTime, deltaT > 0, writeInterval > 0,
   // precision in [1, 17]); InputError on any problem. `dict` must outlive the result.
   static ControlDict read(const Dictionary& dict);

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/CaseState.hpp"
-#include "solve/PfemSolutionControls.hpp"
+#include "mesh/RemeshingControls.hpp"
 
 namespace pfem {
 

@@ -29,4 +29,18 @@ std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Dictionar
   return result;
 }
 
+std::string FunctionObjectList::execute(const CaseState& state) {
+  std::string progress;
+  for (const auto& f : functions_) {
+    f->execute(state);
+    const std::string p = f->progress();
+    if (!p.empty()) progress += "  " + p;
+  }
+  return progress;
+}
+
+void FunctionObjectList::flush() const {
+  for (const auto& f : functions_) f->flush();
+}
+
 }  // namespace pfem

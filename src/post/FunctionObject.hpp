@@ -42,4 +42,19 @@ int functionMaterial(const Dictionary& dict, const FunctionContext& context);
 std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Dictionary* functions,
                                                                  const FunctionContext& context);
 
+// The functions of a case, run together: what the time loop calls after each step.
+class FunctionObjectList {
+ public:
+  // See makeFunctionObjects.
+  FunctionObjectList(const Dictionary* functions, const FunctionContext& context)
+      : functions_(makeFunctionObjects(functions, context)) {}
+
+  // Runs each function on `state`; returns their progress, "  name value" each.
+  std::string execute(const CaseState& state);
+  void flush() const;
+
+ private:
+  std::vector<std::unique_ptr<FunctionObject>> functions_;
+};
+
 }  // namespace pfem

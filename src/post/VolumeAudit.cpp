@@ -5,21 +5,6 @@
 
 namespace pfem {
 
-std::vector<double> materialAreas(const Nodes& nodes, const std::vector<Triangle>& triangles) {
-  std::vector<double> area(nodes.materialNames.size(), 0.0);
-  for (const Triangle& t : triangles) {
-    const Vector e1 = nodes.x[t[1]] - nodes.x[t[0]];
-    const Vector e2 = nodes.x[t[2]] - nodes.x[t[0]];
-    const double a = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
-    int particles = 0;
-    for (int k = 0; k < 3; ++k) particles += nodes.material[t[k]] >= 0;
-    if (particles == 0) continue;
-    for (int k = 0; k < 3; ++k)
-      if (nodes.material[t[k]] >= 0) area[nodes.material[t[k]]] += a / particles;
-  }
-  return area;
-}
-
 namespace {
 std::vector<std::string> columnsFor(const std::vector<std::string>& names) {
   std::vector<std::string> columns{"time"};
@@ -29,14 +14,30 @@ std::vector<std::string> columnsFor(const std::vector<std::string>& names) {
 }
 }  // namespace
 
-VolumeAudit::VolumeAudit(const std::filesystem::path& file,
-                         std::vector<std::string> materialNames, std::vector<double> initial)
+VolumeAudit::VolumeAudit(const std::filesystem::path& file, std::vector<std::string> materialNames,
+                         std::vector<double> initial)
     : file_(file, columnsFor(materialNames),
             {"Volume (area per unit depth, m^2) of each material and its drift (V - V0)/V0"}),
       names_(std::move(materialNames)),
       initial_(std::move(initial)),
       maxPerMaterial_(names_.size(), 0.0),
       finalPerMaterial_(names_.size(), 0.0) {}
+
+namespace {
+std::string initialVolumeKey(const std::string& material) { return "initialVolume." + material; }
+}  // namespace
+
+void VolumeAudit::restore(const CaseState& state) {
+  for (std::size_t m = 0; m < names_.size(); ++m) {
+    const auto saved = state.solverState.find(initialVolumeKey(names_[m]));
+    if (saved != state.solverState.end()) initial_[m] = saved->second;
+  }
+}
+
+void VolumeAudit::save(CaseState& state) const {
+  for (std::size_t m = 0; m < names_.size(); ++m)
+    state.solverState[initialVolumeKey(names_[m])] = initial_[m];
+}
 
 void VolumeAudit::record(double time, const std::vector<double>& areas) {
   std::vector<double> row{time};

@@ -6,20 +6,23 @@
 #include <vector>
 
 #include "core/CaseState.hpp"
+#include "mesh/MaterialAreas.hpp"
 #include "post/DataFile.hpp"
 
 namespace pfem {
 
-// Area of each material: a triangle's area is shared among its particles' materials in
-// proportion to how many of its particles carry each (wall nodes carry none).
-std::vector<double> materialAreas(const Nodes& nodes, const std::vector<Triangle>& triangles);
-
 class VolumeAudit {
  public:
   // Writes `file` (postProcessing/volume/<startTime>/volume.dat). initial: V0 per material
-  // (from the case's first time, kept across restarts).
+  // (the volumes at the start; restore() replaces them by those of the case's first time).
   VolumeAudit(const std::filesystem::path& file, std::vector<std::string> materialNames,
               std::vector<double> initial);
+
+  // Restart state: V0 of each material, so that a restarted run measures the drift from
+  // the case's first time, not from where it restarted. restore() keeps the initial
+  // volumes given to the constructor for a material the folder has none for.
+  void restore(const CaseState& state);
+  void save(CaseState& state) const;
 
   void record(double time, const std::vector<double>& areas);
   void flush() const { file_.flush(); }

@@ -24,19 +24,9 @@
 
 #include "core/Vector.hpp"
 #include "io/Dictionary.hpp"
+#include "mesh/RemeshingControls.hpp"
 
 namespace pfem {
-
-struct RemeshingControls {
-  double alpha = 1.3;
-  double qualityDrop = 0.5;
-  double minQuality = 0.05;
-  double contactDistance = 0.8;
-  int maxStepsBetweenRemeshes = 20;
-  double minParticleDistance = 0.1;
-  double maxEdgeLength = 1.5;  // 0: never add particles
-  bool remeshEveryStep = false;
-};
 
 struct TimeStepControls {
   double minDeltaT = 1e-7;

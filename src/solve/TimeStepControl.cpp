@@ -53,8 +53,10 @@ double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSche
         courantLimit = std::min(courantLimit, control_.maxCo * nodes.h[i] / speed);
     }
     dt = std::min(courantLimit, control_.maxDeltaT);
-    if (previous_ > 0) dt = std::min(dt, limits_.maxIncrease * previous_);
-    else dt = std::min(dt, control_.deltaT);  // a fresh start begins with deltaT
+    if (previous_ > 0)
+      dt = std::min(dt, limits_.maxIncrease * previous_);
+    else
+      dt = std::min(dt, control_.deltaT);  // a fresh start begins with deltaT
   }
   unclipped_ = dt;
   previous_ = dt;
@@ -66,7 +68,8 @@ double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSche
       landing_ = target;
     }
     // Two nearly equal steps rather than one full step and a sliver.
-    else if (remaining < 2 * dt) dt = 0.5 * remaining;
+    else if (remaining < 2 * dt)
+      dt = 0.5 * remaining;
   };
   landing_ = -1.0;
   if (writes.adjustsSteps()) landOn(writes.nextWriteTime());
@@ -74,6 +77,17 @@ double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSche
   current_ = dt;
   return dt;
 }
+
+namespace {
+const std::string deltaTKey = "deltaT";
+}  // namespace
+
+void TimeStepControl::restore(const CaseState& state) {
+  const auto saved = state.solverState.find(deltaTKey);
+  previous_ = saved != state.solverState.end() ? saved->second : 0;
+}
+
+void TimeStepControl::save(CaseState& state) const { state.solverState[deltaTKey] = unclipped_; }
 
 bool TimeStepControl::halve() {
   current_ *= 0.5;

@@ -2,7 +2,7 @@
 // Time step size (DESIGN.md section 5, step 4) and write times.
 #include <cstdint>
 
-#include "core/Nodes.hpp"
+#include "core/CaseState.hpp"
 #include "io/Time.hpp"
 #include "solve/PfemSolutionControls.hpp"
 
@@ -30,9 +30,15 @@ class WriteSchedule {
 
 class TimeStepControl {
  public:
-  // previousDeltaT: the last unclipped step of the run being continued (0 at a fresh start).
+  // previousDeltaT: the last unclipped step of the run being continued (0 at a fresh start;
+  // restore() takes it from a time folder).
   TimeStepControl(const ControlDict& control, const TimeStepControls& limits,
-                  double previousDeltaT);
+                  double previousDeltaT = 0);
+
+  // Restart state: the last unclipped step, so that a restarted run grows its step from
+  // where the straight run stood. restore() leaves a fresh start when the folder has none.
+  void restore(const CaseState& state);
+  void save(CaseState& state) const;
 
   // The step to take from `time`: controlDict deltaT when adjustTimeStep is off; otherwise
   // min(maxCo h/|u|, maxDeltaT, maxIncrease * previous). Then shortened so that the run
@@ -47,6 +53,9 @@ class TimeStepControl {
   // The time the proposed step ends on exactly (a write or end time), or a negative
   // number when it ends elsewhere: the caller sets the time to it, free of round-off.
   double landingTime() const { return landing_; }
+  // The time at the end of the current step taken from `time`: the landing time when there
+  // is one, else time + current().
+  double stepEnd(double time) const { return landing_ >= 0 ? landing_ : time + current_; }
   // The step before clipping to write/end times: saved in time folders for restart.
   double unclipped() const { return unclipped_; }
   double minDeltaT() const { return limits_.minDeltaT; }

@@ -118,6 +118,17 @@ TEST(ControlDict, GoodControlDictIsReadBack) {
   EXPECT_EQ(control.functions, &dict.subDict("functions"));
 }
 
+TEST(ControlDict, RunningUntilEndTimeWithinRoundOff) {
+  ControlDict control;
+  control.endTime = 0.2;
+  EXPECT_TRUE(control.running(0.0));
+  EXPECT_TRUE(control.running(0.2 * (1 - 1e-9)));
+  // A step that lands on endTime up to round-off ends the run.
+  EXPECT_FALSE(control.running(0.1 + 0.1 - 1e-17));
+  EXPECT_FALSE(control.running(0.2));
+  EXPECT_FALSE(control.running(0.3));
+}
+
 TEST(ControlDict, OptionalKeysTakeOpenFoamDefaults) {
   const ControlDict control = ControlDict::read(controlDictWith(""));
   EXPECT_EQ(control.application, "");

@@ -125,3 +125,34 @@ TEST(TimeStepControl, RestartContinuesTheSameSequence) {
     writesRestarted.stepEnded(t, ++i);
   }
 }
+
+TEST(TimeStepControl, RestartStateContinuesTheGrowthOfTheStep) {
+  const ControlDict c = adjustable();
+  const Nodes n = oneParticle(0.1, 0.01);  // Courant limit 0.05 s: maxDeltaT
+  WriteSchedule writes(c, 0.0, 0);
+  TimeStepControl straight(c, TimeStepControls{1e-9, 1.2});
+  straight.propose(n, 0.0, writes);
+  CaseState saved;
+  straight.save(saved);
+  EXPECT_EQ(saved.solverState.at("deltaT"), straight.unclipped());
+
+  TimeStepControl restarted(c, TimeStepControls{1e-9, 1.2});
+  restarted.restore(saved);
+  EXPECT_EQ(restarted.propose(n, 0.0, writes), straight.propose(n, 0.0, writes));
+  // A folder without the key is a fresh start: deltaT first.
+  TimeStepControl fresh(c, TimeStepControls{1e-9, 1.2});
+  fresh.restore(CaseState{});
+  EXPECT_EQ(fresh.propose(n, 0.0, writes), c.deltaT);
+}
+
+TEST(TimeStepControl, StepEndIsTheLandingTimeOrTimePlusTheStep) {
+  const ControlDict c = adjustable();
+  const Nodes n = oneParticle(0.1, 0.01);
+  WriteSchedule writes(c, 0.0, 0);
+  TimeStepControl control(c, TimeStepControls{1e-9, 1.2});
+  const double dt = control.propose(n, 0.0, writes);
+  EXPECT_EQ(control.stepEnd(0.0), 0.0 + dt);
+  // From just before a write time the step lands on it exactly.
+  control.propose(n, 0.1 - 1e-4, writes);
+  EXPECT_EQ(control.stepEnd(0.1 - 1e-4), writes.nextWriteTime());
+}

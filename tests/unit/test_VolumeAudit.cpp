@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "post/VolumeAudit.hpp"
@@ -61,4 +61,28 @@ TEST(CentreOfMass, IsTheAreaWeightedCentroidOfTheMaterial) {
   EXPECT_NEAR(c.x(), 1.0, 1e-14);
   EXPECT_NEAR(c.y(), 0.5, 1e-14);
   EXPECT_TRUE(std::isnan(centreOfMass(n, {}, 0).x()));
+}
+
+TEST(VolumeAudit, RestartKeepsTheInitialVolumeOfTheFirstTime) {
+  const auto folder = std::filesystem::temp_directory_path() / "pfemVolumeAuditRestart";
+  std::filesystem::remove_all(folder);
+  CaseState state;
+  {
+    VolumeAudit first(folder / "0" / "volume.dat", {"water", "mud"}, {2.0, 1.0});
+    first.save(state);
+  }
+  EXPECT_EQ(state.solverState.at("initialVolume.water"), 2.0);
+  EXPECT_EQ(state.solverState.at("initialVolume.mud"), 1.0);
+  // The restarted run measured other volumes at its start; V0 stays the first time's.
+  VolumeAudit restarted(folder / "1" / "volume.dat", {"water", "mud"}, {1.9, 1.1});
+  restarted.restore(state);
+  EXPECT_EQ(restarted.initial(), (std::vector<double>{2.0, 1.0}));
+  restarted.record(1.5, {2.2, 1.0});
+  EXPECT_NEAR(restarted.finalDrift(0), 0.1, 1e-14);
+  // A material the folder has no V0 for keeps the one measured at the start.
+  state.solverState.erase("initialVolume.mud");
+  VolumeAudit partly(folder / "2" / "volume.dat", {"water", "mud"}, {1.9, 1.1});
+  partly.restore(state);
+  EXPECT_EQ(partly.initial(), (std::vector<double>{2.0, 1.1}));
+  std::filesystem::remove_all(folder);
 }

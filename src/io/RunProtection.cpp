@@ -1,4 +1,4 @@
-#include "solve/RunProtection.hpp"
+#include "io/RunProtection.hpp"
 
 #include <cmath>
 #include <vector>
@@ -17,7 +17,8 @@ void protectLaterResults(const std::filesystem::path& caseDir, double startTime,
   const fs::path post = caseDir / "postProcessing";
   if (fs::is_directory(post))
     for (const auto& function : fs::directory_iterator(post))
-      if (fs::exists(function.path() / startTimeName)) later.push_back(function.path() / startTimeName);
+      if (fs::exists(function.path() / startTimeName))
+        later.push_back(function.path() / startTimeName);
   if (later.empty()) return;
   if (!overwrite) {
     std::string list;

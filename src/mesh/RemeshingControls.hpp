@@ -1,0 +1,18 @@
+#pragma once
+// The `remeshing` controls of system/pfemSolution (read by solve/PfemSolutionControls, whose
+// header shows the dictionary): they live with the mesh code that uses them.
+
+namespace pfem {
+
+struct RemeshingControls {
+  double alpha = 1.3;
+  double qualityDrop = 0.5;
+  double minQuality = 0.05;
+  double contactDistance = 0.8;
+  int maxStepsBetweenRemeshes = 20;
+  double minParticleDistance = 0.1;
+  double maxEdgeLength = 1.5;  // 0: never add particles
+  bool remeshEveryStep = false;
+};
+
+}  // namespace pfem
