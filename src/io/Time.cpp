@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/CaseFiles.hpp"
+#include "io/NameTable.hpp"
 #include "io/TimeNames.hpp"
 
 namespace pfem {
@@ -20,39 +21,26 @@ std::string numberText(double value) {
   return std::string(buffer, result.ptr);
 }
 
-std::string joinWords(const std::vector<std::string>& words) {
-  std::string text;
-  for (std::size_t i = 0; i < words.size(); ++i) text.append(i ? ", " : "").append(words[i]);
-  return text;
-}
-
 // The word at `key` (one of `valid`), or `fallback` when the key is absent.
 std::string readWord(const Dictionary& dict, const std::string& key,
                      const std::vector<std::string>& valid, const std::string& fallback,
                      const std::string& why = "") {
+  std::vector<std::pair<std::string, bool>> entries;
+  for (const std::string& word : valid) entries.emplace_back(word, true);
+  const NameTable<bool> table(key, entries);
   const Entry* entry = dict.findEntry(key);
   if (!entry) return fallback;
   const std::string word = entry->as<std::string>();
-  if (std::find(valid.begin(), valid.end(), word) != valid.end()) return word;
-  const std::string near = nearestKey(word, valid);
-  entry->error("'" + word + "' is not a valid " + key + why + "; " +
-               (valid.size() == 1 ? "the only valid word is: " : "valid words are: ") +
-               joinWords(valid) + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  if (!table.find(word)) entry->error(table.unknownMessage(word, why));
+  return word;
 }
 
 template <class Enum>
 Enum readEnum(const Dictionary& dict, const std::string& key,
               const std::vector<std::pair<std::string, Enum>>& choices, Enum fallback) {
-  std::vector<std::string> words;
-  std::string fallbackWord;
-  for (const auto& [word, value] : choices) {
-    words.push_back(word);
-    if (value == fallback) fallbackWord = word;
-  }
-  const std::string word = readWord(dict, key, words, fallbackWord);
-  for (const auto& [candidate, value] : choices)
-    if (candidate == word) return value;
-  return fallback;
+  const NameTable<Enum> table(key, choices);
+  const Entry* entry = dict.findEntry(key);
+  return entry ? table.select(*entry, entry->as<std::string>()) : fallback;
 }
 
 double positive(const Dictionary& dict, const std::string& key, double value) {

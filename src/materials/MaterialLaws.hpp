@@ -1,24 +1,23 @@
 #pragma once
-// The constitutive laws of a case, one per phase of constant/transportProperties, built by
-// transportModel name. The step solver asks it for density and viscosity per material index.
+// The constitutive laws of a case, one per phase of constant/transportProperties, as the
+// step solver asks for them: density and viscosity per material index.
 #include <memory>
 #include <vector>
 
+#include "materials/ConstitutiveLaw.hpp"
 #include "materials/TransportProperties.hpp"
-#include "materials/ViscosityModel.hpp"
 
 namespace pfem {
 
-// One law from its phase's properties. InputError (key path "<phase>/transportModel") for
-// a model that is not available.
-std::unique_ptr<ViscosityModel> makeViscosityModel(const MaterialProperties& phase);
-
 class MaterialLaws {
  public:
+  // InputError (key path "<phase>/transportModel") for a law the step solver cannot
+  // evaluate yet: it evaluates the viscosity once per mesh, which only a law whose
+  // viscosity is a constant allows.
   explicit MaterialLaws(const TransportProperties& properties);
 
   std::size_t size() const { return laws_.size(); }
-  const ViscosityModel& operator[](std::size_t material) const { return *laws_[material]; }
+  const ConstitutiveLaw& operator[](std::size_t material) const { return *laws_[material]; }
   // Index of the phase called `name`, or -1.
   int index(const std::string& name) const;
 
@@ -26,7 +25,7 @@ class MaterialLaws {
   double maxDensity() const { return maxDensity_; }
 
  private:
-  std::vector<std::unique_ptr<ViscosityModel>> laws_;
+  std::vector<std::shared_ptr<const ConstitutiveLaw>> laws_;
   bool anyNonlinear_ = false;
   double maxDensity_ = 0.0;
 };

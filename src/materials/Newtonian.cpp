@@ -6,14 +6,21 @@
 
 namespace pfem {
 
-Newtonian::Newtonian(std::string phaseName, double density, double dynamicViscosity)
-    : phaseName_(std::move(phaseName)), density_(density), mu_(dynamicViscosity) {
-  if (!(density_ > 0) || !std::isfinite(density_))
-    throw InputError(SourceLocation{}, phaseName_ + "/rho",
-                     "expected a positive density, found " + std::to_string(density_));
+Newtonian::Newtonian(std::string phase, double density, double dynamicViscosity)
+    : ConstitutiveLaw(std::move(phase), density), mu_(dynamicViscosity) {
+  if (!(density > 0) || !std::isfinite(density))
+    throw InputError(SourceLocation{}, phaseName() + "/rho",
+                     "expected a positive density, found " + std::to_string(density));
   if (!(mu_ >= 0) || !std::isfinite(mu_))
-    throw InputError(SourceLocation{}, phaseName_ + "/mu",
+    throw InputError(SourceLocation{}, phaseName() + "/mu",
                      "expected a viscosity >= 0, found " + std::to_string(mu_));
+}
+
+Newtonian Newtonian::read(const std::string& phase, const Dictionary& dict) {
+  // A friction angle given to water is a mistake worth reporting, not a value to ignore.
+  dict.checkKeys({"transportModel", "rho", "mu"});
+  const double rho = readDensity(dict);
+  return Newtonian(phase, rho, readViscosity(dict));
 }
 
 }  // namespace pfem

@@ -1,22 +1,30 @@
 #pragma once
-// Newtonian fluid (water): tau = 2 mu D, so eta = mu whatever the shear rate and pressure.
-#include "materials/ViscosityModel.hpp"
+// Newtonian fluid (water): tau = 2 mu D, so eta = mu whatever the strain rate and pressure.
+//
+//   water { transportModel Newtonian; rho [1 -3 0 0 0 0 0] 1000; mu [1 -1 -1 0 0 0 0] 1e-3; }
+#include "materials/ConstitutiveLaw.hpp"
 
 namespace pfem {
 
-class Newtonian final : public ViscosityModel {
+class Newtonian final : public ConstitutiveLaw {
  public:
-  // InputError (key path "<phase>/rho" or "<phase>/mu") when rho <= 0 or mu < 0.
-  Newtonian(std::string phaseName, double density, double dynamicViscosity);
+  static inline const std::string typeName = "Newtonian";
 
-  const std::string& phaseName() const override { return phaseName_; }
-  double density() const override { return density_; }
-  double viscosity(double /*shearRate*/, double /*pressure*/) const override { return mu_; }
+  // InputError (key path "<phase>/rho" or "<phase>/mu") when rho <= 0 or mu < 0.
+  Newtonian(std::string phase, double density, double dynamicViscosity);
+  // From the phase's sub-dictionary: only transportModel, rho and mu.
+  static Newtonian read(const std::string& phase, const Dictionary& dict);
+
+  const std::string& model() const override { return typeName; }
+  double viscosity(const Tensor& /*strainRate*/, double /*pressure*/, double /*dt*/,
+                   std::span<const double> /*history*/,
+                   std::span<double> /*updated*/) const override {
+    return mu_;
+  }
   bool isNonlinear() const override { return false; }
+  double dynamicViscosity() const { return mu_; }
 
  private:
-  std::string phaseName_;
-  double density_;
   double mu_;
 };
 

@@ -1,67 +1,18 @@
 #include "materials/TransportProperties.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <sstream>
+
+#include "materials/Newtonian.hpp"
 
 namespace pfem {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string s;
-  for (const std::string& w : words) s += (s.empty() ? "" : " ") + w;
-  return s;
-}
-
-std::string number(double value) {
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
-
-const std::vector<std::string> transportModels{"Newtonian", "BinghamMohrCoulomb"};
-
-MaterialProperties readPhase(const Dictionary& dict, const std::string& name) {
+MaterialProperties propertiesOf(std::shared_ptr<const ConstitutiveLaw> law) {
   MaterialProperties m;
-  m.name = name;
-  m.transportModel = dict.get<std::string>("transportModel");
-  if (std::find(transportModels.begin(), transportModels.end(), m.transportModel) ==
-      transportModels.end())
-    dict.error("transportModel", "unknown transport model '" + m.transportModel +
-                                     "'; the known models are (" + joined(transportModels) + ")");
-  const bool bingham = m.transportModel == "BinghamMohrCoulomb";
-  // Each model reads only its own parameters: a friction angle given to water is a
-  // mistake worth reporting, not a value to ignore.
-  if (bingham)
-    dict.checkKeys({"transportModel", "rho", "mu", "phi", "c", "n", "G"});
-  else
-    dict.checkKeys({"transportModel", "rho", "mu"});
-
-  m.rho = dict.getDimensioned("rho", dimensions::density);
-  if (!(m.rho > 0.0)) dict.error("rho", "the density must be > 0 [kg/m^3], found " + number(m.rho));
-  m.mu = dict.getDimensioned("mu", dimensions::dynamicViscosity);
-  if (!(m.mu >= 0.0))
-    dict.error("mu", "the dynamic viscosity must be >= 0 [Pa s], found " + number(m.mu));
-  if (!bingham) return m;
-
-  // Paper eq. 8-9: tau_y = c + p tan(phi), regularized with (1 - exp(-n |gdot|)).
-  m.frictionAngleDegrees = dict.getDimensioned("phi", dimensions::dimless);
-  if (!(m.frictionAngleDegrees >= 0.0 && m.frictionAngleDegrees < 90.0))
-    dict.error("phi", "the friction angle must be in [0, 90) degrees, found " +
-                          number(m.frictionAngleDegrees));
-  m.cohesion = dict.getDimensioned("c", dimensions::pressure);
-  if (!(m.cohesion >= 0.0))
-    dict.error("c", "the cohesion must be >= 0 [Pa], found " + number(m.cohesion));
-  m.regularization = dict.getDimensioned("n", dimensions::time);
-  if (!(m.regularization > 0.0))
-    dict.error("n",
-               "the regularization exponent must be > 0 [s], found " + number(m.regularization));
-  if (dict.found("G")) {
-    const double G = dict.getDimensioned("G", dimensions::pressure);
-    if (!(G > 0.0)) dict.error("G", "the shear modulus must be > 0 [Pa], found " + number(G));
-    m.shearModulus = G;
-  }
+  m.name = law->phaseName();
+  m.shearModulus = law->shearModulus();
+  m.law = std::move(law);
   return m;
 }
 
@@ -84,18 +35,13 @@ TransportProperties TransportProperties::read(const Dictionary& dict) {
       dict.error(dict.found(phase) ? phase : "phases",
                  "phase '" + phase + "' needs a sub-dictionary '" + phase +
                      " { transportModel ...; rho ...; mu ...; }'");
-    properties.materials.push_back(readPhase(dict.subDict(phase), phase));
+    properties.materials.push_back(propertiesOf(ConstitutiveLaw::New(phase, dict.subDict(phase))));
   }
   return properties;
 }
 
 TransportProperties TransportProperties::newtonian(const std::string& name, double rho, double mu) {
-  MaterialProperties m;
-  m.name = name;
-  m.transportModel = "Newtonian";
-  m.rho = rho;
-  m.mu = mu;
-  return TransportProperties{{m}};
+  return TransportProperties{{propertiesOf(std::make_shared<Newtonian>(name, rho, mu))}};
 }
 
 int TransportProperties::index(const std::string& name) const {

@@ -1,30 +1,38 @@
 #include "post/FunctionObject.hpp"
 
+#include "io/NameTable.hpp"
 #include "post/CentreOfMass.hpp"
 #include "post/FrontPosition.hpp"
 
 namespace pfem {
 
+namespace {
+
+using Factory = std::unique_ptr<FunctionObject> (*)(const std::string& name, const Dictionary&,
+                                                    const FunctionContext&);
+
+template <class Function>
+std::unique_ptr<FunctionObject> make(const std::string& name, const Dictionary& dict,
+                                     const FunctionContext& context) {
+  return std::make_unique<Function>(name, dict, context);
+}
+
+// Every function a case can ask for, by its `type`.
+const NameTable<Factory>& functionTypes() {
+  static const NameTable<Factory> table(
+      "type", {{"frontPosition", &make<FrontPosition>}, {"centreOfMass", &make<CentreOfMass>}});
+  return table;
+}
+
+}  // namespace
+
 std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Dictionary* functions,
                                                                  const FunctionContext& context) {
   std::vector<std::unique_ptr<FunctionObject>> result;
   if (!functions) return result;
-  const std::vector<std::string> types{"frontPosition", "centreOfMass"};
   for (const std::string& name : functions->keys()) {
     const Dictionary& dict = functions->subDict(name);
-    const std::string type = dict.get<std::string>("type");
-    if (type == "frontPosition") {
-      result.push_back(std::make_unique<FrontPosition>(name, dict, context));
-    } else if (type == "centreOfMass") {
-      result.push_back(std::make_unique<CentreOfMass>(name, dict, context));
-    } else {
-      std::string known;
-      for (const auto& t : types) known += (known.empty() ? "" : ", ") + t;
-      const std::string nearest = nearestKey(type, types);
-      dict.error("type", "unknown function type '" + type + "'" +
-                             (nearest.empty() ? "" : " (did you mean '" + nearest + "'?)") +
-                             "; known types: " + known);
-    }
+    result.push_back(functionTypes().select(dict, "type")(name, dict, context));
   }
   return result;
 }

@@ -96,7 +96,7 @@ struct PfemStepSolver::Impl {
     }
   }
 
-  const ViscosityModel& lawOfNode(const Nodes& nodes, int node) const {
+  const ConstitutiveLaw& lawOfNode(const Nodes& nodes, int node) const {
     const int material = nodes.material[node];
     if (material < 0 || material >= static_cast<int>(lawOfMaterial.size()))
       throw std::logic_error("PfemStepSolver: particle " + std::to_string(node) +
@@ -114,9 +114,10 @@ struct PfemStepSolver::Impl {
       int particles = 0;
       for (int n : triangles[e]) {
         if (nodes.isWall(n)) continue;
-        const ViscosityModel& law = lawOfNode(nodes, n);
+        const ConstitutiveLaw& law = lawOfNode(nodes, n);
         rho += law.density();
-        eta += law.viscosity(0.0, 0.0);  // constant for the linear laws available
+        // Constant for the laws MaterialLaws accepts: evaluated once per mesh.
+        eta += law.viscosity(Tensor::Zero(), 0.0, 0.0, {}, {});
         ++particles;
       }
       if (particles == 0)

@@ -2,28 +2,20 @@
 
 #include <cmath>
 
+#include "io/NameTable.hpp"
+
 namespace pfem {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string s;
-  for (const std::string& w : words) s += (s.empty() ? "" : " | ") + w;
-  return s;
-}
-
 // A word from a fixed set; InputError naming the choices (and the nearest one).
 std::string choice(const Dictionary& dict, const std::string& key, const std::string& fallback,
                    const std::vector<std::string>& allowed) {
+  std::vector<std::pair<std::string, std::string>> entries;
+  for (const std::string& word : allowed) entries.emplace_back(word, word);
   const Entry* entry = dict.findEntry(key);
-  if (!entry) return fallback;
-  const std::string word = entry->as<std::string>();
-  for (const std::string& a : allowed)
-    if (a == word) return word;
-  std::string message = "unknown " + key + " '" + word + "'; expected one of: " + joined(allowed);
-  if (const std::string nearest = nearestKey(word, allowed); !nearest.empty())
-    message += " (did you mean '" + nearest + "'?)";
-  entry->error(message);
+  return entry ? NameTable<std::string>(key, entries).select(*entry, entry->as<std::string>())
+               : fallback;
 }
 
 }  // namespace

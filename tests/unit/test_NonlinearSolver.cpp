@@ -11,6 +11,8 @@
 #include "fem/LatticeTank.hpp"
 #include "fem/P1Element.hpp"
 #include "io/Dictionary.hpp"
+#include "materials/BinghamMohrCoulomb.hpp"
+#include "materials/Newtonian.hpp"
 #include "solve/FixedPointIteration.hpp"
 #include "solve/PfemStepSolver.hpp"
 
@@ -336,12 +338,12 @@ TEST(PfemStepSolver, RefusesAChangedMeshAnnouncedAsUnchanged) {
 
 TEST(PfemStepSolver, RefusesMaterialsItCannotModelYet) {
   TransportProperties t = water();
-  MaterialProperties landslide;
-  landslide.name = "landslide";
-  landslide.transportModel = "BinghamMohrCoulomb";
-  landslide.rho = 1379;
-  landslide.mu = 1;
-  t.materials.push_back(landslide);
+  BinghamMohrCoulomb::Parameters landslide;
+  landslide.density = 1379;
+  landslide.viscosity = 1;
+  landslide.regularization = 1000;
+  t.materials.push_back(
+      {"landslide", std::make_shared<BinghamMohrCoulomb>("landslide", landslide), std::nullopt});
   try {
     PfemStepSolver solver(StepSettings{}, t);
     FAIL() << "expected an InputError";
@@ -349,9 +351,7 @@ TEST(PfemStepSolver, RefusesMaterialsItCannotModelYet) {
     EXPECT_EQ(e.keyPath(), "landslide/transportModel");
     EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos);
   }
-  t.materials[1].transportModel = "Newtonian";
-  t.materials[1].rho = -1;
-  EXPECT_THROW(PfemStepSolver(StepSettings{}, t), InputError);
+  EXPECT_THROW(Newtonian("landslide", -1, 1), InputError);
 }
 
 // --- system/pfemSolution: the step settings -------------------------------------------
@@ -408,7 +408,7 @@ TEST(StepSettings, BadInputNamesTheKey) {
   expectInputError("nonlinear { tolerance -1e-6; }", "nonlinear/tolerance", "positive");
   expectInputError("nonlinear { maxIterations 0; }", "nonlinear/maxIterations", ">= 1");
   expectInputError("nonlinear { andersonDepth 0; }", "nonlinear/andersonDepth", ">= 1");
-  expectInputError("nonlinear { solver newton; }", "nonlinear/solver", "fixedPoint | anderson");
+  expectInputError("nonlinear { solver newton; }", "nonlinear/solver", "fixedPoint, anderson");
   expectInputError("nonlinear { solver andersen; }", "nonlinear/solver", "did you mean 'anderson'");
   expectInputError("nonlinear { refactorize sometimes; }", "nonlinear/refactorize", "whenSlow");
   expectInputError("linear { solver umfpak; }", "linear/solver", "did you mean 'umfpack'");

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "materials/BinghamMohrCoulomb.hpp"
+#include "materials/Newtonian.hpp"
 #include "materials/TransportProperties.hpp"
 
 using namespace pfem;
@@ -64,20 +66,25 @@ TEST(TransportProperties, ReadsBothModels) {
   EXPECT_EQ(t.index("oil"), -1);
 
   const MaterialProperties& water = t.materials[0];
-  EXPECT_EQ(water.transportModel, "Newtonian");
-  EXPECT_DOUBLE_EQ(water.rho, 1000.0);
-  EXPECT_DOUBLE_EQ(water.mu, 1e-3);
+  EXPECT_EQ(water.transportModel(), "Newtonian");
+  EXPECT_EQ(water.law->phaseName(), "water");
+  EXPECT_DOUBLE_EQ(water.law->density(), 1000.0);
+  EXPECT_DOUBLE_EQ(dynamic_cast<const Newtonian&>(*water.law).dynamicViscosity(), 1e-3);
   EXPECT_FALSE(water.shearModulus);
+  EXPECT_EQ(water.law->historySize(), 0);
 
   const MaterialProperties& slide = t.materials[1];
-  EXPECT_EQ(slide.transportModel, "BinghamMohrCoulomb");
-  EXPECT_DOUBLE_EQ(slide.rho, 1379.0);
-  EXPECT_DOUBLE_EQ(slide.mu, 1.0);
-  EXPECT_DOUBLE_EQ(slide.frictionAngleDegrees, 35.0);
-  EXPECT_DOUBLE_EQ(slide.cohesion, 10.0);
-  EXPECT_DOUBLE_EQ(slide.regularization, 1000.0);
+  EXPECT_EQ(slide.transportModel(), "BinghamMohrCoulomb");
+  const BinghamMohrCoulomb::Parameters& m =
+      dynamic_cast<const BinghamMohrCoulomb&>(*slide.law).parameters();
+  EXPECT_DOUBLE_EQ(slide.law->density(), 1379.0);
+  EXPECT_DOUBLE_EQ(m.viscosity, 1.0);
+  EXPECT_DOUBLE_EQ(m.frictionAngleDegrees, 35.0);
+  EXPECT_DOUBLE_EQ(m.cohesion, 10.0);
+  EXPECT_DOUBLE_EQ(m.regularization, 1000.0);
   ASSERT_TRUE(slide.shearModulus);
   EXPECT_DOUBLE_EQ(*slide.shearModulus, 1e6);
+  EXPECT_EQ(slide.law->historySize(), 3);  // the elastic stress (xx, yy, xy)
 }
 
 TEST(TransportProperties, ShearModulusIsOptional) {
@@ -101,7 +108,9 @@ TEST(TransportProperties, EachBadValueIsReportedAtItsKeyPath) {
       {"rho             [1 -3 0 0 0 0 0] 1000;", "rho [1 -1 -1 0 0 0 0] 1000;", "water/rho", ""},
       {"n               [0 0 1 0 0 0 0]", "n [0 0 -1 0 0 0 0]", "landslide/n", ""},
       // Unknown models and keys, including a parameter the model does not use.
-      {"Newtonian;", "Newtonien;", "water/transportModel", "unknown transport model"},
+      {"Newtonian;", "Newtonien;", "water/transportModel",
+       "'Newtonien' is not a valid transportModel; valid words are: Newtonian, "
+       "BinghamMohrCoulomb (did you mean 'Newtonian'?)"},
       {"mu              [1 -1 -1 0 0 0 0] 1e-3;", "mu [1 -1 -1 0 0 0 0] 1e-3; phi 30;", "water/phi",
        "unknown key 'phi'"},
       {"mu              1;", "mu 1; nu 2;", "landslide/nu", "unknown key 'nu'"},
