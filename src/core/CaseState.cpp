@@ -20,14 +20,6 @@ void renumber(std::vector<std::array<int, N>>& cells, const std::vector<int>& ne
   }
   cells.resize(kept);
 }
-
-template <class T>
-void permute(std::vector<T>& a, const std::vector<int>& order) {
-  if (a.empty()) return;
-  std::vector<T> b(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
-  a.swap(b);
-}
 }  // namespace
 
 void removeNodes(CaseState& state, const std::vector<bool>& keep) {
@@ -43,19 +35,11 @@ void removeNodes(CaseState& state, const std::vector<bool>& keep) {
 
 void reorderNodes(CaseState& state, const std::vector<int>& order) {
   state.meshedPositions.clear();
-  Nodes& n = state.nodes;
-  if (order.size() != n.size()) throw std::logic_error("reorderNodes: order has the wrong size");
+  if (order.size() != state.nodes.size())
+    throw std::logic_error("reorderNodes: order has the wrong size");
   std::vector<int> newIndex(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) newIndex[order[k]] = int(k);
-  permute(n.x, order);
-  permute(n.u, order);
-  permute(n.p, order);
-  permute(n.h, order);
-  permute(n.id, order);
-  permute(n.material, order);
-  permute(n.patch, order);
-  permute(n.flags, order);
-  permute(n.elasticStress, order);
+  state.nodes.permute(order);
   renumber(state.triangles, newIndex);
   renumber(state.wallSegments, newIndex);
 }

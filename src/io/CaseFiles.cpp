@@ -24,6 +24,7 @@
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <fstream>
@@ -32,6 +33,7 @@
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 
 #include "core/InputError.hpp"
 #include "io/AtomicFile.hpp"
@@ -113,6 +115,82 @@ bool isPlainName(const std::string& name) {
   return true;
 }
 
+// How a field of Nodes (Nodes::forEachField) is stored as VTK point data: the array type,
+// the components (vectors with z = 0: ParaView expects three), and the type's name.
+template <class T>
+struct VtkPointArray;
+template <>
+struct VtkPointArray<double> {
+  using Array = vtkDoubleArray;
+  using Scalar = double;
+  static constexpr int components = 1;
+  static constexpr const char* type = "Float64";
+  static void put(Array& a, vtkIdType i, double v) { a.SetValue(i, v); }
+  static double get(vtkAOSDataArrayTemplate<Scalar>& a, vtkIdType i) { return a.GetValue(i); }
+};
+template <>
+struct VtkPointArray<Vector> {
+  using Array = vtkDoubleArray;
+  using Scalar = double;
+  static constexpr int components = 3;
+  static constexpr const char* type = "Float64";
+  static void put(Array& a, vtkIdType i, const Vector& v) {
+    const double xyz[3] = {v.x(), v.y(), 0.0};
+    a.SetTypedTuple(i, xyz);
+  }
+  static Vector get(vtkAOSDataArrayTemplate<Scalar>& a, vtkIdType i) {
+    return Vector(a.GetTypedComponent(i, 0), a.GetTypedComponent(i, 1));
+  }
+};
+template <>
+struct VtkPointArray<std::array<double, 3>> {
+  using Array = vtkDoubleArray;
+  using Scalar = double;
+  static constexpr int components = 3;
+  static constexpr const char* type = "Float64";
+  static void put(Array& a, vtkIdType i, const std::array<double, 3>& v) {
+    a.SetTypedTuple(i, v.data());
+  }
+  static std::array<double, 3> get(vtkAOSDataArrayTemplate<Scalar>& a, vtkIdType i) {
+    return {a.GetTypedComponent(i, 0), a.GetTypedComponent(i, 1), a.GetTypedComponent(i, 2)};
+  }
+};
+template <>
+struct VtkPointArray<std::int64_t> {
+  using Array = vtkTypeInt64Array;
+  using Scalar = vtkTypeInt64;
+  static constexpr int components = 1;
+  static constexpr const char* type = "Int64";
+  static void put(Array& a, vtkIdType i, std::int64_t v) { a.SetValue(i, v); }
+  static std::int64_t get(vtkAOSDataArrayTemplate<Scalar>& a, vtkIdType i) { return a.GetValue(i); }
+};
+template <>
+struct VtkPointArray<int> {
+  using Array = vtkIntArray;
+  using Scalar = int;
+  static constexpr int components = 1;
+  static constexpr const char* type = "Int32";
+  static void put(Array& a, vtkIdType i, int v) { a.SetValue(i, v); }
+  static int get(vtkAOSDataArrayTemplate<Scalar>& a, vtkIdType i) { return a.GetValue(i); }
+};
+
+template <>
+struct VtkPointArray<std::uint8_t> {
+  using Array = vtkUnsignedCharArray;
+  using Scalar = unsigned char;
+  static constexpr int components = 1;
+  static constexpr const char* type = "UInt8";
+  static void put(Array& a, vtkIdType i, std::uint8_t v) { a.SetValue(i, v); }
+  static std::uint8_t get(vtkAOSDataArrayTemplate<Scalar>& a, vtkIdType i) { return a.GetValue(i); }
+};
+
+// The fields written as arrays of their own: not the positions (the VTK points) and not the
+// flags (one 0/1 array per bit, flagArrays).
+bool isPointArray(const char* fieldName) {
+  const std::string_view name = fieldName;
+  return !name.empty() && name != "flags";
+}
+
 template <class ArrayType>
 vtkSmartPointer<ArrayType> namedArray(const char* name, int components, vtkIdType tuples) {
   auto array = vtkSmartPointer<ArrayType>::New();
@@ -180,26 +258,19 @@ vtkSmartPointer<vtkUnstructuredGrid> toGrid(const CaseState& state) {
   cells->SetData(offsets, connectivity);
   grid->SetCells(types, cells);
 
+  // The fields of Nodes in the order Nodes::forEachField declares them; the history fields
+  // in use after meshedX.
   vtkPointData* pointData = grid->GetPointData();
-  auto nodeId = namedArray<vtkTypeInt64Array>("nodeId", 1, n);
-  auto velocity = namedArray<vtkDoubleArray>("U", 3, n);
-  auto pressure = namedArray<vtkDoubleArray>("p", 1, n);
-  auto spacing = namedArray<vtkDoubleArray>("h", 1, n);
-  auto material = namedArray<vtkIntArray>("material", 1, n);
-  auto patch = namedArray<vtkIntArray>("patch", 1, n);
-  for (vtkIdType i = 0; i < n; ++i) {
-    nodeId->SetValue(i, nodes.id[i]);
-    const double u[3] = {nodes.u[i].x(), nodes.u[i].y(), 0.0};
-    velocity->SetTypedTuple(i, u);
-    pressure->SetValue(i, nodes.p[i]);
-    spacing->SetValue(i, nodes.h[i]);
-    material->SetValue(i, nodes.material[i]);
-    patch->SetValue(i, nodes.patch[i]);
-  }
-  for (auto* array : {static_cast<vtkDataArray*>(nodeId), static_cast<vtkDataArray*>(velocity),
-                      static_cast<vtkDataArray*>(pressure), static_cast<vtkDataArray*>(spacing),
-                      static_cast<vtkDataArray*>(material), static_cast<vtkDataArray*>(patch)})
+  auto addField = [&](const auto& field) {
+    using Traits = VtkPointArray<typename std::decay_t<decltype(field)>::value_type>;
+    const auto& values = nodes.*field.values;
+    auto array = namedArray<typename Traits::Array>(field.name, Traits::components, n);
+    for (vtkIdType i = 0; i < n; ++i) Traits::put(*array, i, values[i]);
     pointData->AddArray(array);
+  };
+  Nodes::forEachField([&](const auto& field) {
+    if (!field.history && isPointArray(field.name)) addField(field);
+  });
   for (const FlagArray& flag : flagArrays) {
     auto array = namedArray<vtkUnsignedCharArray>(flag.name, 1, n);
     for (vtkIdType i = 0; i < n; ++i) array->SetValue(i, (nodes.flags[i] & flag.bit) ? 1 : 0);
@@ -217,11 +288,9 @@ vtkSmartPointer<vtkUnstructuredGrid> toGrid(const CaseState& state) {
     }
     pointData->AddArray(meshed);
   }
-  if (!nodes.elasticStress.empty()) {
-    auto stress = namedArray<vtkDoubleArray>("elasticStress", 3, n);
-    for (vtkIdType i = 0; i < n; ++i) stress->SetTypedTuple(i, nodes.elasticStress[i].data());
-    pointData->AddArray(stress);
-  }
+  Nodes::forEachField([&](const auto& field) {
+    if (field.history && !(nodes.*field.values).empty()) addField(field);
+  });
   pointData->SetActiveScalars("p");
   pointData->SetActiveVectors("U");
 
@@ -315,26 +384,29 @@ CaseState fromGrid(const fs::path& file, vtkUnstructuredGrid* grid) {
   if (n > 0 && (!points || points->GetDataType() != VTK_DOUBLE))
     throw badFile(file, "points are not Float64");
 
+  // Each field of Nodes as Nodes::forEachField declares it; a history field only when the
+  // folder has it.
   vtkPointData* pointData = grid->GetPointData();
-  auto* nodeId = typedArray<vtkTypeInt64>(file, pointData, "point", "nodeId", 1, n, "Int64");
-  auto* velocity = typedArray<double>(file, pointData, "point", "U", 3, n, "Float64");
-  auto* pressure = typedArray<double>(file, pointData, "point", "p", 1, n, "Float64");
-  auto* spacing = typedArray<double>(file, pointData, "point", "h", 1, n, "Float64");
-  auto* material = typedArray<int>(file, pointData, "point", "material", 1, n, "Int32");
-  auto* patch = typedArray<int>(file, pointData, "point", "patch", 1, n, "Int32");
+  const auto count = static_cast<std::size_t>(n);
+  nodes.resize(count, false);
+  Nodes::forEachField([&](const auto& field) {
+    if (!isPointArray(field.name)) return;
+    if (field.history && !pointData->GetAbstractArray(field.name)) return;
+    using Traits = VtkPointArray<typename std::decay_t<decltype(field)>::value_type>;
+    auto* array = typedArray<typename Traits::Scalar>(file, pointData, "point", field.name,
+                                                      Traits::components, n, Traits::type);
+    auto& values = nodes.*field.values;
+    values.resize(count);
+    for (vtkIdType i = 0; i < n; ++i) values[static_cast<std::size_t>(i)] = Traits::get(*array, i);
+  });
   std::vector<vtkAOSDataArrayTemplate<unsigned char>*> flags;
   for (const FlagArray& flag : flagArrays)
     flags.push_back(typedArray<unsigned char>(file, pointData, "point", flag.name, 1, n, "UInt8"));
-  vtkAOSDataArrayTemplate<double>* stress = nullptr;
-  if (pointData->GetAbstractArray("elasticStress"))
-    stress = typedArray<double>(file, pointData, "point", "elasticStress", 3, n, "Float64");
 
   vtkAOSDataArrayTemplate<double>* meshed = nullptr;
   if (pointData->GetAbstractArray("meshedX"))
     meshed = typedArray<double>(file, pointData, "point", "meshedX", 3, n, "Float64");
 
-  const auto count = static_cast<std::size_t>(n);
-  nodes.resize(count, stress != nullptr);
   if (meshed) {
     state.meshedPositions.resize(count);
     for (vtkIdType i = 0; i < n; ++i)
@@ -346,12 +418,6 @@ CaseState fromGrid(const fs::path& file, vtkUnstructuredGrid* grid) {
     double position[3];
     points->GetPoint(i, position);
     nodes.x[k] = Vector(position[0], position[1]);
-    nodes.u[k] = Vector(velocity->GetTypedComponent(i, 0), velocity->GetTypedComponent(i, 1));
-    nodes.p[k] = pressure->GetValue(i);
-    nodes.h[k] = spacing->GetValue(i);
-    nodes.id[k] = nodeId->GetValue(i);
-    nodes.material[k] = material->GetValue(i);
-    nodes.patch[k] = patch->GetValue(i);
     std::uint8_t bits = 0;
     for (std::size_t f = 0; f < flags.size(); ++f) {
       const unsigned char value = flags[f]->GetValue(i);
@@ -362,8 +428,6 @@ CaseState fromGrid(const fs::path& file, vtkUnstructuredGrid* grid) {
       if (value) bits |= flagArrays[f].bit;
     }
     nodes.flags[k] = bits;
-    if (stress)
-      for (int c = 0; c < 3; ++c) nodes.elasticStress[k][c] = stress->GetTypedComponent(i, c);
   }
 
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {

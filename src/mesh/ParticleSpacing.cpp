@@ -36,13 +36,7 @@ SpacingReport mergeCloseParticles(CaseState& state, double minDistance) {
     }
     // The partner (a later or earlier particle) becomes the merged particle. Which one
     // survives depends only on the node order, so reruns and restarts agree.
-    const std::size_t j = std::size_t(partner);
-    n.x[j] = 0.5 * (n.x[i] + n.x[j]);
-    n.u[j] = 0.5 * (n.u[i] + n.u[j]);
-    n.p[j] = 0.5 * (n.p[i] + n.p[j]);
-    if (!n.elasticStress.empty())
-      for (int k = 0; k < 3; ++k)
-        n.elasticStress[j][k] = 0.5 * (n.elasticStress[i][k] + n.elasticStress[j][k]);
+    n.merge(i, std::size_t(partner));  // position, velocity, pressure, history: the means
     ++report.merged;
   }
   if (report.merged + report.removedAtWalls > 0) removeNodes(state, keep);
@@ -76,14 +70,8 @@ std::size_t insertParticlesOnLongEdges(CaseState& state, double maxEdgeLength) {
   std::int64_t nextId = 0;
   for (std::int64_t id : n.id) nextId = std::max(nextId, id + 1);
   for (const auto& [a, b] : edges) {
-    const int owner = n.isWall(a) ? b : a;  // the particle end gives material and flags
-    const std::size_t k =
-        n.add(0.5 * (n.x[a] + n.x[b]), 0.5 * (n.u[a] + n.u[b]), 0.5 * (n.h[a] + n.h[b]),
-              nextId++, n.material[owner], -1, 0);
-    n.p[k] = 0.5 * (n.p[a] + n.p[b]);
-    if (!n.elasticStress.empty())
-      for (int c = 0; c < 3; ++c)
-        n.elasticStress[k][c] = 0.5 * (n.elasticStress[a][c] + n.elasticStress[b][c]);
+    const int owner = n.isWall(a) ? b : a;  // the particle end gives the material
+    n.insertBetween(a, b, owner, nextId++);
   }
   return edges.size();
 }
