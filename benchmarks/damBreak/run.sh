@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Dam-break benchmark: front error against wall time (DESIGN.md section 7). See README.md.
+# Dam-break benchmark: front error against wall time (doc/theory.md, "Cost of a step").
+# See README.md.
 #
 # For particle spacings a/8, a/16, a/32 (and a/64 with -fine), a = 0.05715 m, it copies
 # tutorials/damBreak to a temporary folder, sets `spacing` in system/blockPfemMeshDict and

@@ -1,7 +1,7 @@
 #pragma once
 // Space dimension and the small fixed-size types every area shares. The code is 2D
 // (plane strain) for now; keeping `dim` a compile-time constant lets 3D follow without
-// a rewrite (DESIGN.md section 5).
+// a rewrite (doc/theory.md, "Equations").
 #include <Eigen/Core>
 
 namespace pfem {

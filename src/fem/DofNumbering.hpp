@@ -1,13 +1,14 @@
 #pragma once
 // Equation numbers of the monolithic step system. The unknowns of a node, (u_x, u_y, p),
 // sit together and nodes keep their order (the mesher's spatial order), which keeps the
-// sparse matrix banded-ish and its 3x3 node blocks contiguous (DESIGN.md section 7).
+// sparse matrix banded-ish and its 3x3 node blocks contiguous (doc/theory.md, "Cost of a
+// step").
 //
 // Only nodes used by at least one triangle get unknowns. Constrained values are left out
 // of the system (numbered -1); all of them are zero, so no lifting term is needed:
 //   - wall nodes: u = 0 (no-slip);
 //   - free-surface particles: p = 0 (traction-free surface).
-// Slip walls (paper eq. 4, DESIGN.md section 4) go here per patch (Nodes::patch): a slip
+// Slip walls (paper eq. 4, doc/theory.md "Boundary conditions") go here per patch (Nodes::patch): a slip
 // wall node keeps its velocity unknowns, rotated to its wall's (normal, tangent) frame,
 // with only the normal one constrained; the Robin traction is then a boundary-edge term
 // added by the assembler over that patch's wall segments.

@@ -1,6 +1,6 @@
 #pragma once
-// Equal-order P1/P1 simplex element of the monolithic Lagrangian step (DESIGN.md section 5,
-// step 2), with PSPG pressure stabilization. Unknowns of an element node: the velocity
+// Equal-order P1/P1 simplex element of the monolithic Lagrangian step (doc/theory.md,
+// "Discretization and weak form"), with PSPG pressure stabilization ("Stabilization"). Unknowns of an element node: the velocity
 // components, then the pressure (local index node * dofsPerNode + component).
 //
 // Weak form on the configuration x^{n+1}, backward Euler, for test functions (w, q):

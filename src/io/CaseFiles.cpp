@@ -47,7 +47,7 @@ namespace {
 
 // VTK's default SMP back end (TBB in Debian) spreads the small loops of the XML reader and
 // writer over worker threads that then spin on sched_yield, on the cores the solver needs
-// (strace on damBreak a/8: 3400 sched_yield calls for 20 time folders). Grids this small are
+// (strace shows thousands of sched_yield calls per run). Grids this small are
 // read and written faster by one thread. Set once, before VTK's first parallel loop.
 void useSequentialVtkLoops() {
   static const bool set = vtk::detail::smp::vtkSMPToolsAPI::GetInstance().SetBackend("Sequential");
@@ -57,7 +57,7 @@ void useSequentialVtkLoops() {
 // Field data names that are not solverState entries.
 const std::set<std::string> reservedFieldNames{"time", "timeIndex", "materialNames", "patchNames"};
 
-// One 0/1 point array per node flag (DESIGN.md section 2: boundary flags in every folder).
+// One 0/1 point array per node flag: the boundary flags are in every folder, for ParaView.
 struct FlagArray {
   const char* name;
   std::uint8_t bit;
@@ -316,14 +316,14 @@ void writeVtu(const fs::path& file, vtkUnstructuredGrid* grid) {
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   errors.watch(writer);
   // Rendered in memory and written with one system call: to a file, VTK issues a write and
-  // a seek for every small piece (thousands per time folder), which made the output a third
-  // of a small run (damBreak at a/8).
+  // a seek for every small piece (thousands per time folder), which made the output a large
+  // share of a small run.
   writer->WriteToOutputStringOn();
   writer->SetInputData(grid);
   writer->SetDataModeToAppended();
   writer->SetEncodeAppendedData(0);  // raw binary; VTK's default is base64
   writer->SetCompressorTypeToZLib();
-  // Level 1: a 1.5% larger file than level 5, and 15% less output time on damBreak.
+  // Level 1: a file a little larger than at level 5, for clearly less output time.
   writer->SetCompressionLevel(1);
   writer->SetHeaderTypeToUInt64();  // UInt32 headers cap a block at 4 GiB
   writer->SetIdTypeToInt64();

@@ -1,7 +1,7 @@
 #pragma once
 // Writes a case's time folders and its .pvd on a second thread, so that the solver steps on
-// while VTK builds, compresses and writes the grid: on damBreak at a/8 the writes were a
-// third of the run, and the machine has a second core.
+// while VTK builds, compresses and writes the grid: on a small case the writes are a large
+// share of the run, and the machine has a second core (benchmarks/damBreak has the split).
 //
 // One write is in flight at a time: write() first waits for the one before, so the folders
 // and the .pvd appear in time order and at most one copy of the state is held. Each folder is

@@ -1,5 +1,5 @@
 #pragma once
-// When to rebuild the mesh (DESIGN.md section 5, step 1). Remeshing every step is what
+// When to rebuild the mesh (doc/theory.md, "Remeshing"). Remeshing every step is what
 // classic PFEM codes do and pay for; here the mesh is rebuilt only when
 //   - an element has distorted: its shape quality q = 4 sqrt(3) A / (sum of squared edges)
 //     (1 for an equilateral triangle) fell below qualityDrop times its value when the mesh

@@ -1,6 +1,6 @@
 #pragma once
-// The volume (area, in 2D) of each material as the mesh sees it (DESIGN.md section 5,
-// step 5). PFEM gains or loses volume through the alpha shape and the free-surface
+// The volume (area, in 2D) of each material as the mesh sees it (doc/theory.md, "Volume
+// audit and correction"). PFEM gains or loses volume through the alpha shape and the free-surface
 // pressure condition; the drift |V - V0| / V0 is a first-class output.
 #include <filesystem>
 #include <vector>

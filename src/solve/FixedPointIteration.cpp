@@ -17,8 +17,8 @@ namespace {
 
 // KINSOL's Anderson acceleration spends its time in a few vector kernels on vectors of all
 // the unknowns. SUNDIALS' serial kernels are plain loops, compiled without vectorization,
-// and a dot product then waits on one chain of additions: they were 9% of damBreak a/16
-// (perf), as much as the residual assembly. SUNDIALS lets a vector bring its own kernels;
+// and a dot product then waits on one chain of additions: perf showed them costing as much
+// as the residual assembly. SUNDIALS lets a vector bring its own kernels;
 // these are Eigen's (vectorized, several partial sums). Set on the vector KINSOL clones
 // its work vectors from, so every vector it makes has them.
 Eigen::Map<Eigen::VectorXd> view(N_Vector v) {
@@ -123,7 +123,8 @@ struct FixedPointIteration::Kinsol {
       if (!iterate || !unit || !memory) throw std::runtime_error("KINSOL: out of memory");
       N_VConst(1.0, unit);
       useEigenKernels(iterate);
-      // Anderson depth must be set before KINInit (TOOLCHAIN.md: after it, KINSol crashes).
+      // The Anderson depth must be set before KINInit: set after it, KINSol crashes
+      // (SUNDIALS 6.4 allocates the acceleration's memory in KINInit).
       check(KINSetMAA(memory, andersonDepth), "KINSetMAA");
       check(KINInit(memory, evaluate, iterate), "KINInit");
       check(KINSetUserData(memory, this), "KINSetUserData");

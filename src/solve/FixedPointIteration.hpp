@@ -1,6 +1,7 @@
 #pragma once
 // y = G(y) by SUNDIALS KINSOL's fixed-point iteration (KIN_FP), optionally with Anderson
-// acceleration. The only KINSOL user (DESIGN.md section 8); no SUNDIALS type appears here.
+// acceleration. The only KINSOL user (doc/theory.md, "Cost of a step"); no SUNDIALS type
+// appears here.
 // KINSOL's memory is made once and kept while the size and depth stay the same (between
 // remeshes), so a step allocates nothing.
 #include <Eigen/Core>

@@ -31,8 +31,8 @@ using SparseMatrix = LinearSolver::SparseMatrix;
 
 // Each remesh frees the factors of the old pattern and allocates those of the new one (MBs
 // at damBreak sizes). glibc would return such blocks to the system and fault the pages back
-// in at once, which made KLU's first factorization after a remesh 2-2.4x slower (measured,
-// benchmarks/linearSolvers/README.md; the mesher's allocations gain as much). Keep freed
+// in at once, which made KLU's first factorization after a remesh about twice as slow
+// (benchmarks/linearSolvers/README.md; the mesher's allocations gain as much). Keep freed
 // memory in the process for reuse instead. Process-wide, set once, whatever the solver.
 void keepFreedMemoryForReuse() {
 #ifdef __GLIBC__
@@ -202,8 +202,9 @@ class KluSolver final : public LinearSolver {
 // SuiteSparse AMD. B is built once per pattern, with sorted rows; gather() then copies the
 // values of A into it at each factorization. Eigen's own AMD path (SimplicialLDLT with
 // AMDOrdering) symmetrized and permuted the whole matrix at every analysis and permuted it
-// again at every factorization: 14% of a damBreak a/16 run. (AMD on the node graph, a ninth
-// of this one, was tried: its fill made factorizations 7% (a/16) to 35% (a/32) dearer.)
+// again at every factorization, a noticeable share of a damBreak run. (AMD on the node
+// graph, a ninth of this one, was tried: its fill made the factorizations dearer, the more
+// so the finer the case; benchmarks/linearSolvers/README.md.)
 class AmdPermutation {
  public:
   void analyze(const SparseMatrix& A) {

@@ -1,5 +1,6 @@
 #pragma once
-// Sparse direct solvers for the monolithic step system (DESIGN.md section 5, step 2).
+// Sparse direct solvers for the monolithic step system (doc/theory.md, "The fixed-point
+// map").
 // The pattern is fixed between remeshes: analyzePattern() (ordering, symbolic analysis) runs
 // once per mesh and factorize() (numeric only) once per nonlinear iteration. SuiteSparse
 // stays inside LinearSolver.cpp; measurements in benchmarks/linearSolvers/README.md.

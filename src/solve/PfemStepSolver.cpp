@@ -196,8 +196,8 @@ struct PfemStepSolver::Impl {
   double tolerance = 0.0;
   Eigen::VectorXd residual;
 
-  // Measured on damBreak columns (benchmarks/linearSolvers/README.md): the total cost is flat
-  // between 0.25 and 0.4 at a/16 and falls with it at a/32, where factorizing is dearer.
+  // Chosen on damBreak columns (benchmarks/linearSolvers/README.md): the total cost is flat
+  // around this value, and falls with it on finer cases, where factorizing is dearer.
   static constexpr double slowContraction = 0.3;
   static constexpr double dtChangeForRefactorization = 0.1;
 

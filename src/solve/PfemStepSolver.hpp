@@ -1,5 +1,5 @@
 #pragma once
-// One PFEM step on a given mesh (DESIGN.md section 5, step 2): backward Euler for
+// One PFEM step on a given mesh (doc/theory.md, "The fixed-point map"): backward Euler for
 // (u^{n+1}, p^{n+1}) on the configuration x^{n+1} = x^n + dt u^{n+1}, P1/P1 with PSPG
 // (fem/P1Element.hpp), solved as the fixed point y = G(y), y = (u, p) of all unknowns,
 // where G(y) assembles the monolithic system A(x) y = f(x) on x = x^n + dt u(y) and solves

@@ -17,11 +17,11 @@
 //                 // includeInertia yes adds rho (u - u^n)/dt to the PSPG residual: the
 //                 // consistent form, but the matrix is then unsymmetric (LU instead of
 //                 // LDL^T); on damBreak and sloshing it changed the front by less than the
-//                 // run-to-run scatter and the sloshing period by 0.4% (the README's table)
+//                 // run-to-run scatter and the sloshing period a little (the README's table)
 //   continuity    { divergenceAt end; }    // end | midpoint (of the step). The midpoint
 //                 // conserves the area of an element whose constraint holds exactly
-//                 // (fem/P1Element.hpp), but on damBreak at a/16 it drifted more (5.8%
-//                 // against 1.6% at most), so the end of the step is the default.
+//                 // (fem/P1Element.hpp), but on damBreak it drifted several times more
+//                 // in volume than the end of the step, which is the default.
 //
 // Every sub-dictionary and key is optional; the defaults are the values above.
 //
@@ -31,7 +31,7 @@
 // first iterate of each step (chord); with whenSlow, M is kept across steps and refactorized
 // after a remesh, when dt moved by more than 10 % since, or when an iteration contracted
 // by less than a factor 0.3 (then at the next step; a step that fails with an old M is
-// retried once with a fresh one). At damBreak sizes a factorization costs as much as 5-10
+// retried once with a fresh one). At damBreak sizes a factorization costs as much as several
 // iterations (benchmarks/linearSolvers/README.md), hence the default.
 #include "io/Dictionary.hpp"
 #include "solve/LinearSolver.hpp"

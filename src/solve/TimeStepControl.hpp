@@ -1,5 +1,5 @@
 #pragma once
-// Time step size (DESIGN.md section 5, step 4) and write times.
+// Time step size (doc/theory.md, "Time step") and write times.
 #include <cstdint>
 
 #include "core/CaseState.hpp"

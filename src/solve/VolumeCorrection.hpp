@@ -11,8 +11,8 @@
 // Why: PFEM does not conserve volume by construction. The free-surface nodes carry p = 0
 // instead of a continuity row, so the divergence of the elements along the surface is not
 // constrained; and remeshing makes or drops elements where spray lands or leaves
-// (DESIGN.md section 5, step 5). Both errors are small per step but add up (3-5% on
-// damBreak and sloshing without the correction). The correction is a feedback on the
+// (doc/theory.md, "Volume audit and correction"). Both errors are small per step but add
+// up over a run (the summary's "asked for" line says by how much). The correction is a feedback on the
 // measured volume, like Baumgarte's constraint stabilization: it does not touch the
 // momentum equation, and where the volume is right it is zero (water at rest, or a flow
 // that keeps its volume). The velocity it adds is about |V0 - V|/V L / T, L the size of

@@ -3,7 +3,7 @@
 # with blockPfemMesh, then lets ParaView's own reader open the case's .pvd and render it
 # headless (paraviewSmoke.py says what is checked). Needs the private pvpython that
 # `etc/installDependencies -test` unpacks (./Allrun -test does that) and xvfb-run:
-# Debian's ParaView renders through GLX only, so it needs an X server (TOOLCHAIN.md 4).
+# Debian's ParaView renders through GLX only, so it needs an X server.
 set -euo pipefail
 
 : "${PFEM_SOURCE_DIR:?set by ctest}" "${PFEM_BIN_DIR:?set by ctest}" "${PFEM_BUILD_DIR:?set by ctest}"

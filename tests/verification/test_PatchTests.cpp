@@ -1,4 +1,4 @@
-// Patch tests of the P1/P1 PSPG step (DESIGN.md section 5, step 2) on fixed hand-made
+// Patch tests of the P1/P1 PSPG step (doc/theory.md, "Stabilization") on fixed hand-made
 // meshes (fem/LatticeTank.hpp; no CGAL):
 //  1. a water column at rest in a tank, flat free surface: the exact hydrostatic pressure
 //     p = rho g (H - y) and u = 0, on a regular and on a jittered mesh, with every linear
