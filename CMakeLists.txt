@@ -53,11 +53,14 @@ target_link_libraries(SuiteSparse::SuiteSparse INTERFACE
 
 add_subdirectory(src)
 add_subdirectory(applications)
+option(PFEM_BUILD_BENCHMARKS "Build the benchmark helpers" ON)
+if(PFEM_BUILD_TESTS OR PFEM_BUILD_BENCHMARKS)
+  add_subdirectory(tests/support)  # the fixtures both use (tests/support/CMakeLists.txt)
+endif()
 
 if(PFEM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-option(PFEM_BUILD_BENCHMARKS "Build the benchmark helpers" ON)
 if(PFEM_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()

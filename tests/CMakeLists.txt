@@ -6,11 +6,10 @@ foreach(kind unit verification validation)
   foreach(src ${sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE pfemFoam GTest::gtest_main GTest::gmock)
+    target_link_libraries(${name} PRIVATE pfemFoam pfemTestSupport GTest::gtest_main GTest::gmock)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
-      PFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PFEM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
-      PFEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+      PFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PFEM_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
     gtest_discover_tests(${name} TEST_PREFIX "${kind}." DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS ${kind})
   endforeach()

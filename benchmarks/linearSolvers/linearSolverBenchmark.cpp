@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "fem/LatticeTank.hpp"
 #include "fem/SystemAssembler.hpp"
 #include "solve/LinearSolver.hpp"
 #include "solve/PfemStepSolver.hpp"
+#include "support/LatticeTank.hpp"
 
 using namespace pfem;
 using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
@@ -59,7 +59,7 @@ double timeIt(F&& f, int repeat) {
 }
 
 CaseState damBreakColumn(int perA) {
-  fem::LatticeTankOptions o;
+  LatticeTankOptions o;
   o.columns = perA;
   o.rows = 2 * perA;
   o.spacing = a / perA;
@@ -67,7 +67,7 @@ CaseState damBreakColumn(int perA) {
   o.wallRows = 2 * perA + perA / 2;
   o.jitter = 0.1;  // PFEM meshes are irregular
   o.seed = 5;
-  return fem::makeLatticeTank(o);
+  return makeLatticeTank(o);
 }
 
 TransportProperties water() { return TransportProperties::newtonian("water", rho, mu); }

@@ -8,10 +8,10 @@
 // of the system (numbered -1); all of them are zero, so no lifting term is needed:
 //   - wall nodes: u = 0 (no-slip);
 //   - free-surface particles: p = 0 (traction-free surface).
-// Slip walls (paper eq. 4, doc/theory.md "Boundary conditions") go here per patch (Nodes::patch): a slip
-// wall node keeps its velocity unknowns, rotated to its wall's (normal, tangent) frame,
-// with only the normal one constrained; the Robin traction is then a boundary-edge term
-// added by the assembler over that patch's wall segments.
+// Slip walls (paper eq. 4, doc/theory.md "Boundary conditions") go here per patch (Nodes::patch): a
+// slip wall node keeps its velocity unknowns, rotated to its wall's (normal, tangent) frame, with
+// only the normal one constrained; the Robin traction is then a boundary-edge term added by the
+// assembler over that patch's wall segments.
 #include <array>
 #include <vector>
 

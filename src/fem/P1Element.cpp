@@ -195,6 +195,4 @@ Tensor strainRate(const ElementGeometry& g, const ElementVelocities& velocity) {
   return 0.5 * (gradient + gradient.transpose());
 }
 
-double shearRate(const Tensor& strainRate) { return std::sqrt(2.0 * strainRate.squaredNorm()); }
-
 }  // namespace pfem::fem

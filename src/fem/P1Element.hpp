@@ -1,7 +1,8 @@
 #pragma once
 // Equal-order P1/P1 simplex element of the monolithic Lagrangian step (doc/theory.md,
-// "Discretization and weak form"), with PSPG pressure stabilization ("Stabilization"). Unknowns of an element node: the velocity
-// components, then the pressure (local index node * dofsPerNode + component).
+// "Discretization and weak form"), with PSPG pressure stabilization ("Stabilization"). Unknowns of
+// an element node: the velocity components, then the pressure (local index node * dofsPerNode +
+// component).
 //
 // Weak form on the configuration x^{n+1}, backward Euler, for test functions (w, q):
 //   momentum:    ∫ rho (u - u^n)/dt · w + ∫ 2 eta D(u):D(w) - ∫ p div w = ∫ rho b · w
@@ -111,8 +112,7 @@ void computeElementResidual(const ElementGeometry& g, const ElementCoefficients&
                             const Vector& bodyForce, const ElementVelocities& oldVelocity,
                             const ElementVector& y, ElementVector& r);
 
-// Strain rate D = sym(grad u) of a P1 velocity field and |gdot| = sqrt(2 D:D).
+// Strain rate D = sym(grad u) of a P1 velocity field (its shear rate: pfem::shearRate).
 Tensor strainRate(const ElementGeometry& g, const ElementVelocities& velocity);
-double shearRate(const Tensor& strainRate);
 
 }  // namespace pfem::fem

@@ -1,11 +1,11 @@
 #pragma once
 // Assembly of the monolithic step system A y = f straight into a fixed sparse pattern.
 //
-// The connectivity is fixed between remeshes (doc/theory.md, "Cost of a step"), so buildPattern() runs
-// once per mesh: it lays out the compressed column-major matrix (int indices, as the
-// direct solvers expect) and records, for every element, the position in the value array
-// of each of its dofsPerElement^2 local entries. assemble() then only zeroes the values and
-// adds each element matrix through those positions: no triplets, no search, no allocation.
+// The connectivity is fixed between remeshes (doc/theory.md, "Cost of a step"), so buildPattern()
+// runs once per mesh: it lays out the compressed column-major matrix (int indices, as the direct
+// solvers expect) and records, for every element, the position in the value array of each of its
+// dofsPerElement^2 local entries. assemble() then only zeroes the values and adds each element
+// matrix through those positions: no triplets, no search, no allocation.
 #include <Eigen/SparseCore>
 #include <span>
 #include <vector>

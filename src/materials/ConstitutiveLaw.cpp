@@ -53,8 +53,4 @@ double ConstitutiveLaw::readViscosity(const Dictionary& dict) {
   return mu;
 }
 
-double shearRate(const Tensor& strainRate) {
-  return std::sqrt(2.0 * strainRate.cwiseProduct(strainRate).sum());
-}
-
 }  // namespace pfem

@@ -5,12 +5,14 @@
 // checks its own keys in the phase's sub-dictionary of constant/transportProperties, and
 // New() picks the law by the phase's `transportModel` through one name table.
 //
-// The step solver evaluates a law per element at every nonlinear iteration, inside the
+// The interface is made for evaluation per element at every nonlinear iteration, inside the
 // fixed-point loop that also updates the geometry, so that a pressure- and
-// shear-rate-dependent law needs no loop of its own. A law with history (the elastic
+// shear-rate-dependent law needs no loop of its own; a law with history (the elastic
 // stress of an elastic phase, later a plastic strain) reads the particle's values at the
-// start of the step and writes the updated ones; the caller commits them to the particles
-// once, when the step has converged (a failed attempt leaves them as they were).
+// start of the step and writes the updated ones, which the caller commits to the particles
+// once, when the step has converged (a failed attempt leaves them as they were). Today the
+// step solver evaluates the laws once per mesh and so accepts only laws whose viscosity is
+// a constant (materials/MaterialLaws.hpp).
 #include <memory>
 #include <optional>
 #include <span>
@@ -63,8 +65,5 @@ class ConstitutiveLaw {
   std::string phaseName_;
   double density_;
 };
-
-// |gdot| = sqrt(2 D:D): the shear rate of simple shear.
-double shearRate(const Tensor& strainRate);
 
 }  // namespace pfem

@@ -9,9 +9,8 @@ namespace pfem {
 
 double shapeQuality(const Vector& a, const Vector& b, const Vector& c) {
   const Vector e1 = b - a, e2 = c - a, e3 = c - b;
-  const double signedArea = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
   const double sumSquares = e1.squaredNorm() + e2.squaredNorm() + e3.squaredNorm();
-  return sumSquares > 0 ? 4.0 * std::sqrt(3.0) * signedArea / sumSquares : 0.0;
+  return sumSquares > 0 ? 4.0 * std::sqrt(3.0) * triangleArea(a, b, c) / sumSquares : 0.0;
 }
 
 void RemeshCriterion::meshChanged(const Nodes& nodes, const std::vector<Triangle>& triangles) {

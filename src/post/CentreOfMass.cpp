@@ -15,8 +15,8 @@ Vector centreOfMass(const Nodes& nodes, const std::vector<Triangle>& triangles, 
       ofMaterial += nodes.material[v] == material;
     }
     if (ofMaterial == 0) continue;
-    const Vector e1 = nodes.x[t[1]] - nodes.x[t[0]], e2 = nodes.x[t[2]] - nodes.x[t[0]];
-    const double share = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x()) * ofMaterial / particles;
+    const double share =
+        triangleArea(nodes.x[t[0]], nodes.x[t[1]], nodes.x[t[2]]) * ofMaterial / particles;
     moment += share * (nodes.x[t[0]] + nodes.x[t[1]] + nodes.x[t[2]]) / 3.0;
     area += share;
   }

@@ -4,10 +4,10 @@
 
 #include <filesystem>
 
-#include "fem/LatticeTank.hpp"
 #include "mesh/MaterialAreas.hpp"
 #include "post/RunStatistics.hpp"
 #include "solve/AdaptiveStep.hpp"
+#include "support/LatticeTank.hpp"
 
 using namespace pfem;
 
@@ -22,7 +22,7 @@ ControlDict fixedStep(double deltaT) {
 }
 
 CaseState waterAtRest() {
-  CaseState state = fem::makeLatticeTank(fem::LatticeTankOptions{});
+  CaseState state = makeLatticeTank(LatticeTankOptions{});
   state.nodes.materialNames = {"water"};
   return state;
 }

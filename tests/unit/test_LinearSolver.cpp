@@ -1,14 +1,14 @@
 // The sparse direct solvers on the PFEM saddle-point system of a jittered water column
-// (fem/LatticeTank.hpp): they agree with each other and with a manufactured solution,
+// (tests/support/LatticeTank.hpp): they agree with each other and with a manufactured solution,
 // stay accurate when the values change on a kept pattern (refactorization), report
 // singular matrices, and the LDL^T solver hands matrices that are not quasi-definite to KLU.
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "fem/LatticeTank.hpp"
 #include "fem/SystemAssembler.hpp"
 #include "solve/LinearSolver.hpp"
+#include "support/LatticeTank.hpp"
 
 namespace pfem {
 namespace {
@@ -25,14 +25,14 @@ struct SaddleSystem {
   std::vector<bool> isPressure;  // per unknown
 
   explicit SaddleSystem(double jitter) {
-    fem::LatticeTankOptions o;
+    LatticeTankOptions o;
     o.columns = 10;
     o.rows = 14;
     o.spacing = 0.01;
     o.tankColumns = 20;  // a dam-break column: free surface on top and on the right
     o.wallRows = 16;
     o.jitter = jitter;
-    state = fem::makeLatticeTank(o);
+    state = makeLatticeTank(o);
     dofs = fem::DofNumbering(state.nodes, state.triangles);
     assembler.buildPattern(dofs, state.triangles);
     isPressure.assign(dofs.size(), false);

@@ -8,13 +8,13 @@
 #include <cmath>
 
 #include "core/InputError.hpp"
-#include "fem/LatticeTank.hpp"
 #include "fem/P1Element.hpp"
 #include "io/Dictionary.hpp"
 #include "materials/BinghamMohrCoulomb.hpp"
 #include "materials/Newtonian.hpp"
 #include "solve/FixedPointIteration.hpp"
 #include "solve/PfemStepSolver.hpp"
+#include "support/LatticeTank.hpp"
 
 namespace pfem {
 namespace {
@@ -150,14 +150,14 @@ TransportProperties water() { return TransportProperties::newtonian("water", 100
 constexpr double a = 0.05715, g = 9.81;
 
 CaseState damBreakColumn() {
-  fem::LatticeTankOptions o;
+  LatticeTankOptions o;
   o.columns = 8;
   o.rows = 16;
   o.spacing = a / 8;
   o.tankColumns = 40;
   o.wallRows = 20;
   o.jitter = 0.1;
-  return fem::makeLatticeTank(o);
+  return makeLatticeTank(o);
 }
 
 void move(Nodes& nodes, double dt) {
@@ -234,14 +234,14 @@ TEST(PfemStepSolver, FreeBlobKeepsItsMomentumBalance) {
   // A blob in flight (no walls), spinning and shearing: the momentum equations summed over
   // the nodes leave Σ m_a (u_a - u^n_a) = dt Σ m_a b (the viscous and pressure forces
   // are internal), with the lumped masses m_a of the configuration x^n + dt u^{n+1}.
-  fem::LatticeTankOptions o;  // borrow the lattice, then drop the walls
+  LatticeTankOptions o;  // borrow the lattice, then drop the walls
   o.columns = 8;
   o.rows = 8;
   o.spacing = 0.01;
   o.tankColumns = 9;
   o.wallRows = 8;
   o.jitter = 0.15;
-  CaseState tank = fem::makeLatticeTank(o);
+  CaseState tank = makeLatticeTank(o);
   CaseState blob;
   std::vector<int> index(tank.nodes.size(), -1);
   for (std::size_t n = 0; n < tank.nodes.size(); ++n) {

@@ -1,15 +1,15 @@
 // The remesh sequence (merge, triangulate, insert) and its restart state.
 #include <gtest/gtest.h>
 
-#include "fem/LatticeTank.hpp"
 #include "mesh/MaterialAreas.hpp"
 #include "mesh/Remesher.hpp"
+#include "support/LatticeTank.hpp"
 
 using namespace pfem;
 
 namespace {
 CaseState tank() {
-  CaseState state = fem::makeLatticeTank(fem::LatticeTankOptions{});  // 4 x 4 particles
+  CaseState state = makeLatticeTank(LatticeTankOptions{});  // 4 x 4 particles
   state.nodes.materialNames = {"water"};
   return state;
 }

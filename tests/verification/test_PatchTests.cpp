@@ -1,5 +1,5 @@
 // Patch tests of the P1/P1 PSPG step (doc/theory.md, "Stabilization") on fixed hand-made
-// meshes (fem/LatticeTank.hpp; no CGAL):
+// meshes (tests/support/LatticeTank.hpp; no CGAL):
 //  1. a water column at rest in a tank, flat free surface: the exact hydrostatic pressure
 //     p = rho g (H - y) and u = 0, on a regular and on a jittered mesh, with every linear
 //     solver and both nonlinear solvers, for one and for several steps;
@@ -17,9 +17,9 @@
 #include <cmath>
 #include <random>
 
-#include "fem/LatticeTank.hpp"
 #include "fem/SystemAssembler.hpp"
 #include "solve/PfemStepSolver.hpp"
+#include "support/LatticeTank.hpp"
 
 namespace pfem {
 namespace {
@@ -30,7 +30,7 @@ TransportProperties water() { return TransportProperties::newtonian("water", rho
 
 // A full tank: particles touch both side walls; walls end at the free-surface height.
 CaseState column(double jitter) {
-  fem::LatticeTankOptions o;
+  LatticeTankOptions o;
   o.columns = 8;
   o.rows = 10;
   o.spacing = 0.05;
@@ -38,7 +38,7 @@ CaseState column(double jitter) {
   o.wallRows = 10;
   o.jitter = jitter;
   o.seed = 7;
-  return fem::makeLatticeTank(o);
+  return makeLatticeTank(o);
 }
 
 struct HydrostaticCase {

@@ -1,4 +1,4 @@
-#include "fem/LatticeTank.hpp"
+#include "support/LatticeTank.hpp"
 
 #include <map>
 #include <random>
@@ -7,7 +7,7 @@
 
 #include "fem/P1Element.hpp"
 
-namespace pfem::fem {
+namespace pfem {
 
 CaseState makeLatticeTank(const LatticeTankOptions& o) {
   if (o.columns < 1 || o.rows < 1 || o.tankColumns < o.columns + 1 || o.wallRows < 1 ||
@@ -69,11 +69,11 @@ CaseState makeLatticeTank(const LatticeTankOptions& o) {
     for (std::size_t n = 0; n < nodes.size(); ++n)
       if (nodes.flags[n] == 0) nodes.x[n] += Vector(shift(random), shift(random));
   }
-  ElementGeometry g;
+  fem::ElementGeometry g;
   for (const Triangle& t : state.triangles)
-    if (!computeGeometry({nodes.x[t[0]], nodes.x[t[1]], nodes.x[t[2]]}, g))
+    if (!fem::computeGeometry({nodes.x[t[0]], nodes.x[t[1]], nodes.x[t[2]]}, g))
       throw std::logic_error("makeLatticeTank: a triangle is not counter-clockwise");
   return state;
 }
 
-}  // namespace pfem::fem
+}  // namespace pfem

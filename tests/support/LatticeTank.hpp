@@ -13,7 +13,7 @@
 
 #include "core/CaseState.hpp"
 
-namespace pfem::fem {
+namespace pfem {
 
 struct LatticeTankOptions {
   int columns = 4;         // particle columns: the fluid is columns * spacing wide
@@ -29,4 +29,4 @@ struct LatticeTankOptions {
 // std::invalid_argument on inconsistent options.
 CaseState makeLatticeTank(const LatticeTankOptions& options);
 
-}  // namespace pfem::fem
+}  // namespace pfem
