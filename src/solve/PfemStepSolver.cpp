@@ -96,7 +96,7 @@ struct PfemStepSolver::Impl {
     }
   }
 
-  const ViscosityModel& lawOfNode(const Nodes& nodes, int node) const {
+  const ConstitutiveLaw& lawOfNode(const Nodes& nodes, int node) const {
     const int material = nodes.material[node];
     if (material < 0 || material >= static_cast<int>(lawOfMaterial.size()))
       throw std::logic_error("PfemStepSolver: particle " + std::to_string(node) +
@@ -114,9 +114,10 @@ struct PfemStepSolver::Impl {
       int particles = 0;
       for (int n : triangles[e]) {
         if (nodes.isWall(n)) continue;
-        const ViscosityModel& law = lawOfNode(nodes, n);
+        const ConstitutiveLaw& law = lawOfNode(nodes, n);
         rho += law.density();
-        eta += law.viscosity(0.0, 0.0);  // constant for the linear laws available
+        // Constant for the laws MaterialLaws accepts: evaluated once per mesh.
+        eta += law.viscosity(Tensor::Zero(), 0.0, 0.0, {}, {});
         ++particles;
       }
       if (particles == 0)
@@ -195,8 +196,8 @@ struct PfemStepSolver::Impl {
   double tolerance = 0.0;
   Eigen::VectorXd residual;
 
-  // Measured on damBreak columns (benchmarks/linearSolvers/README.md): the total cost is flat
-  // between 0.25 and 0.4 at a/16 and falls with it at a/32, where factorizing is dearer.
+  // Chosen on damBreak columns (benchmarks/linearSolvers/README.md): the total cost is flat
+  // around this value, and falls with it on finer cases, where factorizing is dearer.
   static constexpr double slowContraction = 0.3;
   static constexpr double dtChangeForRefactorization = 0.1;
 

@@ -8,11 +8,13 @@
 #include <cmath>
 
 #include "core/InputError.hpp"
-#include "fem/LatticeTank.hpp"
 #include "fem/P1Element.hpp"
 #include "io/Dictionary.hpp"
+#include "materials/BinghamMohrCoulomb.hpp"
+#include "materials/Newtonian.hpp"
 #include "solve/FixedPointIteration.hpp"
 #include "solve/PfemStepSolver.hpp"
+#include "support/LatticeTank.hpp"
 
 namespace pfem {
 namespace {
@@ -148,14 +150,14 @@ TransportProperties water() { return TransportProperties::newtonian("water", 100
 constexpr double a = 0.05715, g = 9.81;
 
 CaseState damBreakColumn() {
-  fem::LatticeTankOptions o;
+  LatticeTankOptions o;
   o.columns = 8;
   o.rows = 16;
   o.spacing = a / 8;
   o.tankColumns = 40;
   o.wallRows = 20;
   o.jitter = 0.1;
-  return fem::makeLatticeTank(o);
+  return makeLatticeTank(o);
 }
 
 void move(Nodes& nodes, double dt) {
@@ -232,14 +234,14 @@ TEST(PfemStepSolver, FreeBlobKeepsItsMomentumBalance) {
   // A blob in flight (no walls), spinning and shearing: the momentum equations summed over
   // the nodes leave Σ m_a (u_a - u^n_a) = dt Σ m_a b (the viscous and pressure forces
   // are internal), with the lumped masses m_a of the configuration x^n + dt u^{n+1}.
-  fem::LatticeTankOptions o;  // borrow the lattice, then drop the walls
+  LatticeTankOptions o;  // borrow the lattice, then drop the walls
   o.columns = 8;
   o.rows = 8;
   o.spacing = 0.01;
   o.tankColumns = 9;
   o.wallRows = 8;
   o.jitter = 0.15;
-  CaseState tank = fem::makeLatticeTank(o);
+  CaseState tank = makeLatticeTank(o);
   CaseState blob;
   std::vector<int> index(tank.nodes.size(), -1);
   for (std::size_t n = 0; n < tank.nodes.size(); ++n) {
@@ -336,12 +338,12 @@ TEST(PfemStepSolver, RefusesAChangedMeshAnnouncedAsUnchanged) {
 
 TEST(PfemStepSolver, RefusesMaterialsItCannotModelYet) {
   TransportProperties t = water();
-  MaterialProperties landslide;
-  landslide.name = "landslide";
-  landslide.transportModel = "BinghamMohrCoulomb";
-  landslide.rho = 1379;
-  landslide.mu = 1;
-  t.materials.push_back(landslide);
+  BinghamMohrCoulomb::Parameters landslide;
+  landslide.density = 1379;
+  landslide.viscosity = 1;
+  landslide.regularization = 1000;
+  t.materials.push_back(
+      {"landslide", std::make_shared<BinghamMohrCoulomb>("landslide", landslide), std::nullopt});
   try {
     PfemStepSolver solver(StepSettings{}, t);
     FAIL() << "expected an InputError";
@@ -349,9 +351,7 @@ TEST(PfemStepSolver, RefusesMaterialsItCannotModelYet) {
     EXPECT_EQ(e.keyPath(), "landslide/transportModel");
     EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos);
   }
-  t.materials[1].transportModel = "Newtonian";
-  t.materials[1].rho = -1;
-  EXPECT_THROW(PfemStepSolver(StepSettings{}, t), InputError);
+  EXPECT_THROW(Newtonian("landslide", -1, 1), InputError);
 }
 
 // --- system/pfemSolution: the step settings -------------------------------------------
@@ -408,7 +408,7 @@ TEST(StepSettings, BadInputNamesTheKey) {
   expectInputError("nonlinear { tolerance -1e-6; }", "nonlinear/tolerance", "positive");
   expectInputError("nonlinear { maxIterations 0; }", "nonlinear/maxIterations", ">= 1");
   expectInputError("nonlinear { andersonDepth 0; }", "nonlinear/andersonDepth", ">= 1");
-  expectInputError("nonlinear { solver newton; }", "nonlinear/solver", "fixedPoint | anderson");
+  expectInputError("nonlinear { solver newton; }", "nonlinear/solver", "fixedPoint, anderson");
   expectInputError("nonlinear { solver andersen; }", "nonlinear/solver", "did you mean 'anderson'");
   expectInputError("nonlinear { refactorize sometimes; }", "nonlinear/refactorize", "whenSlow");
   expectInputError("linear { solver umfpak; }", "linear/solver", "did you mean 'umfpack'");
