@@ -31,6 +31,12 @@ void Arguments::addOption(const std::string& name, const std::string& valueName,
   specs_.back().takesValue = true;
 }
 
+void Arguments::addRepeatableOption(const std::string& name, const std::string& valueName,
+                                    const std::string& help) {
+  addOption(name, valueName, help);
+  specs_.back().repeatable = true;
+}
+
 void Arguments::parse(int argc, char** argv) {
   std::vector<Spec> shown = specs_;
   shown.push_back({"help", "", "print this help and exit", false});
@@ -49,7 +55,11 @@ void Arguments::parse(int argc, char** argv) {
 
   program_options::options_description description;
   for (const Spec& spec : shown) {
-    if (spec.takesValue)
+    if (spec.repeatable)
+      description.add_options()(spec.name.c_str(),
+                                program_options::value<std::vector<std::string>>()->composing(),
+                                spec.help.c_str());
+    else if (spec.takesValue)
       description.add_options()(spec.name.c_str(), program_options::value<std::string>(),
                                 spec.help.c_str());
     else
@@ -92,9 +102,14 @@ void Arguments::parse(int argc, char** argv) {
     std::exit(0);
   }
   given_.clear();
-  for (const Spec& spec : specs_)
-    if (values.count(spec.name))
+  for (const Spec& spec : specs_) {
+    if (!values.count(spec.name)) continue;
+    if (spec.repeatable)
+      for (const std::string& value : values[spec.name].as<std::vector<std::string>>())
+        given_.emplace_back(spec.name, value);
+    else
       given_.emplace_back(spec.name, spec.takesValue ? values[spec.name].as<std::string>() : "");
+  }
   caseDir_ = values.count("case") ? std::filesystem::path(values["case"].as<std::string>())
                                   : std::filesystem::path(".");
 }
@@ -110,6 +125,13 @@ std::string Arguments::option(const std::string& option) const {
   for (const auto& [name, value] : given_)
     if (name == option) return value;
   return "";
+}
+
+std::vector<std::string> Arguments::options(const std::string& option) const {
+  std::vector<std::string> values;
+  for (const auto& [name, value] : given_)
+    if (name == option) values.push_back(value);
+  return values;
 }
 
 int runApplication(const std::string& application, const std::function<int()>& body) {

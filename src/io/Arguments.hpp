@@ -16,6 +16,9 @@ class Arguments {
 
   void addFlag(const std::string& name, const std::string& help);
   void addOption(const std::string& name, const std::string& valueName, const std::string& help);
+  // An option that may be given several times (-patch a -patch b).
+  void addRepeatableOption(const std::string& name, const std::string& valueName,
+                           const std::string& help);
 
   // Parses argv. On -help or -version prints and exits 0; on a bad command line prints
   // the error and the usage to stderr and exits 1.
@@ -24,13 +27,15 @@ class Arguments {
   const std::filesystem::path& caseDir() const { return caseDir_; }
   bool flag(const std::string& name) const;
   bool has(const std::string& option) const;
-  std::string option(const std::string& option) const;  // "" if absent
+  std::string option(const std::string& option) const;                // "" if absent
+  std::vector<std::string> options(const std::string& option) const;  // every value given
   const std::string& application() const { return application_; }
 
  private:
   struct Spec {
     std::string name, valueName, help;
     bool takesValue;
+    bool repeatable = false;
   };
   std::string application_, synopsis_;
   std::vector<Spec> specs_;

@@ -32,7 +32,7 @@ struct RemeshReport {
 class Remesher {
  public:
   // up: the direction against gravity, or zero (see AlphaShapeMesher).
-  Remesher(const RemeshingControls& controls, const Vector& up);
+  explicit Remesher(const RemeshingControls& controls, const Vector& up = Vector::Zero());
 
   // Takes the mesh and the criterion's state from a time folder this solver wrote, when it
   // holds them, was meshed with the same alpha and no remesh was due; otherwise the first

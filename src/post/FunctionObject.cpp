@@ -1,8 +1,11 @@
 #include "post/FunctionObject.hpp"
 
+#include <algorithm>
+
 #include "io/NameTable.hpp"
 #include "post/CentreOfMass.hpp"
 #include "post/FrontPosition.hpp"
+#include "post/ImpactForce.hpp"
 #include "post/Runup.hpp"
 #include "post/SurfaceElevation.hpp"
 
@@ -21,23 +24,28 @@ std::unique_ptr<FunctionObject> make(const std::string& name, const Dictionary& 
 
 // Every function a case can ask for, by its `type`.
 const NameTable<Factory>& functionTypes() {
-  static const NameTable<Factory> table(
-      "type", {{"frontPosition", &make<FrontPosition>},
-               {"centreOfMass", &make<CentreOfMass>},
-               {"runup", &make<Runup>},
-               {"surfaceElevation", &make<SurfaceElevation>}});
+  static const NameTable<Factory> table("type", {{"frontPosition", &make<FrontPosition>},
+                                                 {"centreOfMass", &make<CentreOfMass>},
+                                                 {"impactForce", &make<ImpactForce>},
+                                                 {"runup", &make<Runup>},
+                                                 {"surfaceElevation", &make<SurfaceElevation>}});
   return table;
 }
 
 }  // namespace
 
-std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Dictionary* functions,
-                                                                 const FunctionContext& context) {
+std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(
+    const Dictionary* functions, const FunctionContext& context,
+    const std::vector<std::string>& onlyTypes) {
   std::vector<std::unique_ptr<FunctionObject>> result;
   if (!functions) return result;
   for (const std::string& name : functions->keys()) {
     const Dictionary& dict = functions->subDict(name);
-    result.push_back(functionTypes().select(dict, "type")(name, dict, context));
+    const Factory make = functionTypes().select(dict, "type");  // checks every type
+    if (!onlyTypes.empty() && std::find(onlyTypes.begin(), onlyTypes.end(),
+                                        dict.get<std::string>("type")) == onlyTypes.end())
+      continue;
+    result.push_back(make(name, dict, context));
   }
   return result;
 }
@@ -54,6 +62,13 @@ std::string FunctionObjectList::execute(const CaseState& state) {
 
 void FunctionObjectList::flush() const {
   for (const auto& f : functions_) f->flush();
+}
+
+std::string FunctionObjectList::summary() const {
+  std::string text;
+  for (const auto& f : functions_)
+    if (const std::string s = f->summary(); !s.empty()) text += s + "\n";
+  return text;
 }
 
 }  // namespace pfem

@@ -22,6 +22,7 @@ struct FunctionContext {
   std::filesystem::path caseDir;
   std::string startTimeName;               // names the postProcessing sub-folder
   std::vector<std::string> materialNames;  // of the case
+  std::vector<std::string> patchNames;     // of the case (the walls)
 };
 
 class FunctionObject {
@@ -31,27 +32,35 @@ class FunctionObject {
   virtual void flush() const = 0;                    // at write times and at the end
   // One short "name value" for the progress line, or "" for none.
   virtual std::string progress() const { return ""; }
+  // What a user reads at the end of a run (a maximum and its time, say), or "" for none.
+  virtual std::string summary() const { return ""; }
 };
 
 // The index of the function's `material` among the case's phases; InputError listing the
 // phases when it is unknown.
 int functionMaterial(const Dictionary& dict, const FunctionContext& context);
 
-// Builds every function of a `functions` dictionary (nullptr: none). InputError for an
-// unknown type (listing the known ones) or a bad entry.
-std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Dictionary* functions,
-                                                                 const FunctionContext& context);
+// Builds every function of a `functions` dictionary (nullptr: none), or only those whose
+// type is one of `onlyTypes` when it is not empty. InputError for an unknown type (listing
+// the known ones) or a bad entry.
+std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(
+    const Dictionary* functions, const FunctionContext& context,
+    const std::vector<std::string>& onlyTypes = {});
 
 // The functions of a case, run together: what the time loop calls after each step.
 class FunctionObjectList {
  public:
   // See makeFunctionObjects.
-  FunctionObjectList(const Dictionary* functions, const FunctionContext& context)
-      : functions_(makeFunctionObjects(functions, context)) {}
+  FunctionObjectList(const Dictionary* functions, const FunctionContext& context,
+                     const std::vector<std::string>& onlyTypes = {})
+      : functions_(makeFunctionObjects(functions, context, onlyTypes)) {}
 
   // Runs each function on `state`; returns their progress, "  name value" each.
   std::string execute(const CaseState& state);
   void flush() const;
+  // The functions' summaries, one line each ("name: ...").
+  std::string summary() const;
+  std::size_t size() const { return functions_.size(); }
 
  private:
   std::vector<std::unique_ptr<FunctionObject>> functions_;

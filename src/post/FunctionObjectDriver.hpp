@@ -12,11 +12,19 @@
 
 namespace pfem {
 
+struct FunctionsRun {
+  std::string progress;  // the functions' last progress, "  name value" each
+  std::string summary;   // their summaries, a line each
+  std::size_t functions = 0;
+};
+
 // Reads each of `times` in turn and executes `functions` (a `functions { }` dictionary;
-// nullptr: none) on it, then flushes their files. InputError, before anything is written,
-// when a function's output folder exists and not `overwrite`. Returns the functions' last
-// progress ("  name value" each).
-std::string runFunctionsOverTimes(const std::filesystem::path& caseDir, const Dictionary* functions,
-                                  const std::vector<TimeFolder>& times, bool overwrite);
+// nullptr: none; only the types in `onlyTypes` when it is not empty) on it, then flushes
+// their files. InputError, before anything is written, when a function's output folder
+// exists and not `overwrite`.
+FunctionsRun runFunctionsOverTimes(const std::filesystem::path& caseDir,
+                                   const Dictionary* functions,
+                                   const std::vector<TimeFolder>& times, bool overwrite,
+                                   const std::vector<std::string>& onlyTypes = {});
 
 }  // namespace pfem

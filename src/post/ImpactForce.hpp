@@ -12,9 +12,14 @@
 // time folder holds (positions, u, p, the mesh), so the solver's function object and the
 // utility on written folders compute the same number. Per unit out-of-plane width [N/m].
 #include <functional>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/CaseState.hpp"
+#include "materials/TransportProperties.hpp"
+#include "post/DataFile.hpp"
+#include "post/FunctionObject.hpp"
 
 namespace pfem {
 
@@ -31,5 +36,58 @@ struct WallForce {
 // true. elementViscosity: eta of each triangle of state.triangles [Pa s].
 WallForce forceOnWall(const CaseState& state, const std::vector<double>& elementViscosity,
                       const std::function<bool(std::size_t segment)>& selected);
+
+// The patch a wall segment belongs to: its nodes' patch, the later one where they differ (a
+// wall's first node may be the corner node of an earlier wall, which owns it).
+int segmentPatch(const Nodes& nodes, const Segment& segment);
+
+// eta of each triangle: the mean over its particles of their law's viscosity at the
+// triangle's strain rate and mean pressure (a law's history is not read: an elastic phase's
+// stress is left out of tau).
+std::vector<double> elementViscosities(const CaseState& state,
+                                       const TransportProperties& transport);
+
+// The force of the flow on walls, each step (or over time folders, computeImpactForce):
+//
+//   wallForce
+//   {
+//       type     impactForce;
+//       patches  (obstacle);               // one or more patches (walls of blockPfemMeshDict)
+//       segments (0 10);                   // optional: the segments first..last of each
+//                                          // patch's polyline, counted from 0
+//       box      { min (1 0); max (2 1); } // optional: the segments whose middle is in it
+//       width    0.2;                      // optional out-of-plane width [m]: forces in N too
+//       normal   (1 0);                    // optional: the normal of Fn (default: the
+//                                          // selected segments' mean normal out of the fluid)
+//   }
+//
+// Writes postProcessing/<name>/<startTime>/force.dat: time, Fx, Fy, Fn, Ft [N/m] (Ft along
+// the normal turned by -90 degrees), and Fx, Fy [N] with a width; the header names the
+// patches, the normal and the units. Its summary: the largest |F|, its time, the last F.
+class ImpactForce : public FunctionObject {
+ public:
+  ImpactForce(const std::string& name, const Dictionary& dict, const FunctionContext& context);
+  void execute(const CaseState& state) override;
+  void flush() const override;
+  std::string progress() const override;
+  std::string summary() const override;
+
+ private:
+  bool selected(const CaseState& state, std::size_t segment) const;
+  void open(const CaseState& state, const WallForce& first);
+
+  std::string name_;
+  FunctionContext context_;
+  std::vector<std::string> patchNames_;
+  std::vector<int> patches_;
+  std::optional<std::pair<int, int>> segments_;
+  std::optional<std::pair<Vector, Vector>> box_;
+  std::optional<double> width_;
+  std::optional<Vector> normal_;
+  TransportProperties transport_;
+  std::unique_ptr<DataFile> file_;  // opened at the first step, when the normal is known
+  Vector last_ = Vector::Zero();
+  double lastTime_ = 0, largest_ = 0, timeOfLargest_ = 0;
+};
 
 }  // namespace pfem

@@ -42,7 +42,8 @@ double runupElevation(const Nodes& nodes, int material, const Polygon& region, b
 }
 
 Runup::Runup(const std::string& name, const Dictionary& dict, const FunctionContext& context)
-    : material_(functionMaterial(dict, context)),
+    : name_(name),
+      material_(functionMaterial(dict, context)),
       region_(readRegion(dict)),
       countIsolated_(!dict.getOrDefault<bool>("ignoreIsolated", true)),
       file_(postProcessingFile(context.caseDir, name, context.startTimeName, "runup.dat"),
@@ -61,6 +62,17 @@ void Runup::execute(const CaseState& state) {
   last_ = runupElevation(state.nodes, material_, region_, countIsolated_);
   if (last_ > maximum_) maximum_ = last_, timeOfMaximum_ = state.time;
   file_.append({state.time, last_, maximum_, timeOfMaximum_});
+}
+
+std::string Runup::summary() const {
+  char buffer[160];
+  if (maximum_ == none)
+    std::snprintf(buffer, sizeof buffer, "%s: no particle reached the region", name_.c_str());
+  else
+    std::snprintf(buffer, sizeof buffer,
+                  "%s: maximum run-up %.6g m at t = %.6g s (%.6g m at the end)", name_.c_str(),
+                  maximum_, timeOfMaximum_, last_);
+  return buffer;
 }
 
 std::string Runup::progress() const {

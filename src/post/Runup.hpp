@@ -27,11 +27,13 @@ class Runup : public FunctionObject {
   void execute(const CaseState& state) override;
   void flush() const override { file_.flush(); }
   std::string progress() const override;
+  std::string summary() const override;  // the maximum and its time
 
   double maximum() const { return maximum_; }
   double timeOfMaximum() const { return timeOfMaximum_; }
 
  private:
+  std::string name_;
   int material_;
   Polygon region_;
   bool countIsolated_;

@@ -113,8 +113,8 @@ class CaseRunner {
       if (line.empty() || line[0] == '#') continue;
       std::istringstream s(line);
       std::vector<double> row;
-      double v;
-      while (s >> v) row.push_back(v);
+      std::string word;  // strtod, not >>: the files hold -inf and nan where a value is none
+      while (s >> word) row.push_back(std::strtod(word.c_str(), nullptr));
       rows.push_back(row);
     }
     return rows;

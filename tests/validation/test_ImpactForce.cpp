@@ -4,8 +4,10 @@
 // exact for water at rest (p linear, tau = 0), so the 1% is the margin for the waterline.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "io/CaseFiles.hpp"
 #include "io/TimeNames.hpp"
@@ -71,4 +73,51 @@ TEST(ImpactForce, HydrostaticForceOnA45DegreeBank) {
   EXPECT_NEAR(bank.total.dot(tangent), 0.0, 0.01 * normal);
   EXPECT_NEAR(bank.normal.x(), std::sqrt(0.5), 1e-12);
   EXPECT_NEAR(bank.normal.y(), -std::sqrt(0.5), 1e-12);
+}
+
+// The same force from the two front ends, on the same time folders: the solver's function
+// (slopingTank's bankForce) at every step, and computeImpactForce -patch on the written
+// folders; and its errors.
+TEST(ImpactForce, FunctionObjectAndUtilityGiveTheHydrostaticForce) {
+  CaseRunner c("slopingTank", "utility");
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  ASSERT_EQ(c.run("pfemFoamLikeSolver").exitStatus, 0);
+  const double normal = 0.5 * rho * g * H * H / std::sin(M_PI / 4);
+  const auto steps = CaseRunner::table(c.dir() / "postProcessing/bankForce/0/force.dat");
+  ASSERT_GT(steps.size(), 50u);
+  for (const auto& row : steps) {  // time Fx Fy Fn Ft
+    EXPECT_NEAR(row[3], normal, 0.01 * normal) << "t = " << row[0];
+    EXPECT_NEAR(row[4], 0.0, 0.01 * normal) << "t = " << row[0];
+  }
+  const auto utility = c.run("computeImpactForce", "-patch slope -patch bed");
+  ASSERT_EQ(utility.exitStatus, 0) << utility.output;
+  EXPECT_NE(utility.output.find("impactForce_slope: largest |F| 69.3"), std::string::npos)
+      << utility.output;
+  const auto folders = CaseRunner::table(c.dir() / "postProcessing/impactForce_slope/0/force.dat");
+  ASSERT_EQ(folders.size(), 11u);  // 0, 0.1, ..., 1
+  for (const auto& row : folders) {
+    if (row[0] == 0) continue;  // 0/ holds no pressure yet
+    // At a written time the solver's row for that time holds the same numbers.
+    const auto same = std::find_if(steps.begin(), steps.end(),
+                                   [&](const auto& s) { return std::abs(s[0] - row[0]) < 1e-9; });
+    ASSERT_NE(same, steps.end()) << row[0];
+    for (int k = 1; k < 5; ++k) EXPECT_NEAR(row[k], (*same)[k], 1e-9 * normal) << row[0];
+  }
+  const auto bed = CaseRunner::table(c.dir() / "postProcessing/impactForce_bed/0/force.dat");
+  EXPECT_NEAR(bed.back()[2], -rho * g * H * 0.1, 1e-9 * rho * g * H);  // the bed is 0.1 m
+
+  // A patch that is not there: the case's patches named, nothing written.
+  const auto wrong = c.run("computeImpactForce", "-patch slop -overwrite");
+  EXPECT_EQ(wrong.exitStatus, 1);
+  EXPECT_NE(wrong.output.find("no patch 'slop' (did you mean 'slope'?)"), std::string::npos)
+      << wrong.output;
+  EXPECT_FALSE(std::filesystem::exists(c.dir() / "postProcessing/impactForce_slop"));
+  // Without -patch, the controlDict's impactForce functions: bankForce, whose solver results
+  // at 0/ are there already.
+  const auto again = c.run("computeImpactForce");
+  EXPECT_EQ(again.exitStatus, 1);
+  EXPECT_NE(again.output.find("postProcessing/bankForce/0 exists"), std::string::npos)
+      << again.output;
+  EXPECT_EQ(c.run("computeImpactForce", "-overwrite -latestTime").exitStatus, 0);
+  EXPECT_TRUE(std::filesystem::exists(c.dir() / "postProcessing/bankForce/1/force.dat"));
 }

@@ -13,6 +13,7 @@
 // The last test is moving water on a slope: a dam break onto a 30 degree ramp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -36,6 +37,7 @@ struct Geometry {
   std::vector<std::pair<std::string, std::vector<Vector>>> walls;  // name, polyline
   Polygon water;                                                   // below y = depth
   double depth = H, h = spacing;                                   // [m]
+  std::vector<double> gauges;  // wave gauges' x, at least the first one wet
 };
 
 std::string point(const Vector& p) {
@@ -70,6 +72,7 @@ Geometry bank(double degrees) {
                     {"bed", {{0, 0}, toe}},
                     {"bank", {toe, toe + Vector(0.15 * run, 0.15)}}};
   geometry.water = {{0, 0}, toe, toe + Vector(H * run, H), {0, H}};
+  geometry.gauges = {0.05, 0.1 + 0.5 * H * run, 0.1 + H * run - spacing};
   return geometry;
 }
 
@@ -89,6 +92,7 @@ Geometry bowl() {
   geometry.water.push_back(atWaterLevel(arc[first - 1], arc[first]));
   for (std::size_t k = first; k <= last; ++k) geometry.water.push_back(arc[k]);
   geometry.water.push_back(atWaterLevel(arc[last], arc[last + 1]));
+  geometry.gauges = {0.0, 0.1};
   return geometry;
 }
 
@@ -104,6 +108,7 @@ Geometry rotatedTank(double degrees) {
   geometry.walls = {{"tank", {topLeft, bottomLeft, bottomRight, topRight}}};
   geometry.water = {bottomLeft, bottomRight, atWaterLevel(bottomRight, topRight),
                     atWaterLevel(bottomLeft, topLeft)};
+  geometry.gauges = {0.02, 0.05};
   return geometry;
 }
 
@@ -117,6 +122,15 @@ void expectStillWater(const Geometry& geometry, const std::string& tag) {
                     "spacing " + number(geometry.h) + ";\nwalls\n{\n" + walls +
                         "}\nbodies\n{\n    water { material water; shape polygon; points (" +
                         points(geometry.water) + "); }\n}\n");
+  // The case's own functions: its wave gauges, and the force of the water on all its walls.
+  std::string gaugeList, patches;
+  for (double x : geometry.gauges) gaugeList += number(x) + " ";
+  for (const auto& wall : geometry.walls) patches += wall.first + " ";
+  std::string control = CaseRunner::read(c.dir() / "system/controlDict");
+  control = control.substr(0, control.find("functions")) +
+            "functions\n{\n    gauges { type surfaceElevation; material water; x (" + gaugeList +
+            "); }\n    walls { type impactForce; patches (" + patches + "); }\n}\n";
+  CaseRunner::write(c.dir() / "system/controlDict", control);
   const auto mesh = c.run("blockPfemMesh");
   ASSERT_EQ(mesh.exitStatus, 0) << mesh.output;
 
@@ -163,8 +177,7 @@ void expectStillWater(const Geometry& geometry, const std::string& tag) {
   ASSERT_FALSE(volume.empty());
   EXPECT_LT(CaseRunner::maxAbs(volume, 2), 1e-3);
 
-  // The tutorial's wave gauges (x = 0.05 over the bed of every case here, and over the bank
-  // and near the waterline where those are wet) read H within h/4 at every step.
+  // The wave gauges read H within h/4 at every step (the first is wet in every case).
   const auto gauges = CaseRunner::table(c.dir() / "postProcessing/gauges/0/elevation.dat");
   ASSERT_FALSE(gauges.empty());
   for (const auto& row : gauges) {
@@ -174,6 +187,15 @@ void expectStillWater(const Geometry& geometry, const std::string& tag) {
         EXPECT_NEAR(row[k], depth, 0.25 * geometry.h) << "t = " << row[0];
       }
     }
+  }
+
+  // The walls carry the water's weight, rho g V per unit width, and no net sideways force.
+  const double weight = rho * g * materialAreas(initial.nodes, initial.triangles)[0];
+  const auto force = CaseRunner::table(c.dir() / "postProcessing/walls/0/force.dat");
+  ASSERT_FALSE(force.empty());
+  for (const auto& row : force) {  // time Fx Fy Fn Ft
+    EXPECT_NEAR(row[2], -weight, 0.01 * weight) << "t = " << row[0];
+    EXPECT_NEAR(row[1], 0.0, 0.01 * weight) << "t = " << row[0];
   }
 }
 
@@ -190,6 +212,7 @@ Geometry reservoir() {
   geometry.water = {{toe, 0}, {bedEnd, 0}, {bedEnd + depth, depth}, {0, depth}};
   geometry.depth = depth;
   geometry.h = 8;
+  geometry.gauges = {300, 700, 1300};
   return geometry;
 }
 
@@ -207,10 +230,12 @@ TEST(SlopingWalls, StillWaterInATankRotated10Degrees) {
 // Moving water on a slope: the damBreak column (a = 0.05715 m, h = a/16) released against
 // the left wall of a tank whose bed ends 4a from it in a ramp rising at 30 degrees. The run
 // must lose no particle at a wall and retry few steps (measured: 10 of 546, none removed at a
-// wall, 1 spray particle leaving the domain), and the water must climb the ramp: its highest
-// point over the ramp, against the energy bound v^2/(2 g) of the front's speed v at the toe,
-// measured 1.11 (the water behind the front pushes it past the bound of a lone particle);
-// half the bound is what a front stopped by the no-slip ramp would fall short of.
+// wall, 1 spray particle leaving the domain), and the water must climb the ramp. Its highest
+// meshed particle over the ramp (the `runup` function: spray counts while it is in the mesh)
+// reached 0.230 m at t = 0.43 s, the continuous water's front 0.176 m, against the energy
+// bound v^2/(2 g) = 0.159 m of the front's speed v = 1.77 m/s at the toe: the water behind the
+// front pushes it past the bound of a lone particle. Half the bound is what a front stopped
+// by the no-slip ramp would fall short of.
 TEST(SlopingWalls, DamBreakClimbsA30DegreeRamp) {
   const double a = 0.05715, toe = 4 * a, top = 4 * a;
   const Vector crest(toe + top / std::tan(M_PI / 6), top);
@@ -225,10 +250,9 @@ TEST(SlopingWalls, DamBreakClimbsA30DegreeRamp) {
   std::string control = CaseRunner::read(c.dir() / "system/controlDict");
   const std::size_t functions = control.find("functions");
   ASSERT_NE(functions, std::string::npos);
-  control.insert(
-      control.find('{', functions) + 1,
-      "\n    runup { type frontPosition; material water; direction (0 1); region { min " +
-          point({toe, -1}) + "; max (10 10); } }\n");
+  control.insert(control.find('{', functions) + 1,
+                 "\n    runup { type runup; material water; region { min " + point({toe, -1}) +
+                     "; max (10 10); } }\n");
   CaseRunner::write(c.dir() / "system/controlDict", control);
   ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
   const auto solver = c.run("pfemFoamLikeSolver");
@@ -260,13 +284,29 @@ TEST(SlopingWalls, DamBreakClimbsA30DegreeRamp) {
       st += row[0], sx += row[1], stt += row[0] * row[0], stx += row[0] * row[1], ++n;
     }
   const double speed = (n * stx - st * sx) / (n * stt - st * st);
-  double runup = 0;
-  for (const auto& row : CaseRunner::table(c.dir() / "postProcessing/runup/0/front.dat"))
-    if (std::isfinite(row[1])) runup = std::max(runup, row[1]);
+  const auto runup = CaseRunner::table(c.dir() / "postProcessing/runup/0/runup.dat");
+  ASSERT_FALSE(runup.empty());
+  const double highest = runup.back()[2];  // time elevation maximum timeOfMaximum
   const double bound = speed * speed / (2 * g);
-  std::printf("front speed at the toe %.3f m/s, highest run-up %.4f m, v^2/(2g) %.4f m\n", speed,
-              runup, bound);
-  EXPECT_GT(runup, 0.5 * bound);
+  std::printf(
+      "front speed at the toe %.3f m/s, highest run-up %.4f m at t = %.3f s, "
+      "v^2/(2g) %.4f m\n",
+      speed, highest, runup.back()[3], bound);
+  EXPECT_GT(highest, 0.5 * bound);
+
+  // probeRunup on the written folders runs the same function: at each written time the
+  // elevation the solver recorded after that step.
+  const auto probe = c.run("probeRunup", "-overwrite -time 0.1:0.6");
+  ASSERT_EQ(probe.exitStatus, 0) << probe.output;
+  EXPECT_NE(probe.output.find("runup: maximum run-up"), std::string::npos) << probe.output;
+  const auto written = CaseRunner::table(c.dir() / "postProcessing/runup/0.1/runup.dat");
+  ASSERT_GE(written.size(), 50u);
+  for (const auto& row : written) {
+    const auto same = std::find_if(runup.begin(), runup.end(),
+                                   [&](const auto& r) { return std::abs(r[0] - row[0]) < 1e-9; });
+    ASSERT_NE(same, runup.end()) << row[0];
+    EXPECT_EQ(row[1], (*same)[1]) << "t = " << row[0];
+  }
 }
 
 TEST(SlopingWalls, StillWaterInAReservoirAtFullScale) {

@@ -133,7 +133,8 @@ int main(int argc, char** argv) {
                       state.nodes.materialNames, volumes);
     audit.restore(state);
     FunctionObjectList functions(control.functions,
-                                 FunctionContext{caseDir, startName, state.nodes.materialNames});
+                                 FunctionContext{caseDir, startName, state.nodes.materialNames,
+                                                 state.nodes.patchNames});
     VolumeCorrection volumeCorrection(controls.volumeCorrection, audit.initial());
     AdaptiveStep step(stepSolver, timeStep, volumeCorrection, remesher, bodyForce);
     SolverOutput output(caseDir, control.timePrecision, remesher, timeStep, audit, functions);

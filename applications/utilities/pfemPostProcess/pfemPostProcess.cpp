@@ -22,10 +22,11 @@ int main(int argc, char** argv) {
     const Dictionary controlDict = Dictionary::fromFile(args.caseDir() / "system" / "controlDict");
     const ControlDict control = ControlDict::read(controlDict);
     const std::vector<TimeFolder> times = selection.select(args.caseDir());
-    const std::string progress =
+    const FunctionsRun run =
         runFunctionsOverTimes(args.caseDir(), control.functions, times, args.flag("overwrite"));
-    std::printf("pfemPostProcess: %zu time folders, %s to %s%s\n", times.size(),
-                times.front().name.c_str(), times.back().name.c_str(), progress.c_str());
+    std::printf("pfemPostProcess: %zu time folders, %s to %s%s\n%s", times.size(),
+                times.front().name.c_str(), times.back().name.c_str(), run.progress.c_str(),
+                run.summary.c_str());
     return 0;
   });
 }
