@@ -83,7 +83,7 @@ struct System {
 
 System assembleSystem(int perA, bool inertia) {
   const CaseState state = damBreakColumn(perA);
-  const fem::DofNumbering dofs(state.nodes, state.triangles);
+  const fem::DofNumbering dofs(fem::WallConditions().constraints(state.nodes), state.triangles);
   fem::SystemAssembler assembler;
   assembler.buildPattern(dofs, state.triangles);
   const std::vector<double> density(state.triangles.size(), rho);

@@ -5,9 +5,10 @@
 
 namespace pfem::fem {
 
-DofNumbering::DofNumbering(const Nodes& nodes, const std::vector<Triangle>& triangles)
-    : dofs_(nodes.size()), active_(nodes.size(), 0) {
-  const int nodeCount = static_cast<int>(nodes.size());
+DofNumbering::DofNumbering(const std::vector<NodeConstraint>& constraints,
+                           const std::vector<Triangle>& triangles)
+    : dofs_(constraints.size()), active_(constraints.size(), 0) {
+  const int nodeCount = static_cast<int>(constraints.size());
   for (const Triangle& t : triangles)
     for (int node : t) {
       if (node < 0 || node >= nodeCount)
@@ -16,15 +17,12 @@ DofNumbering::DofNumbering(const Nodes& nodes, const std::vector<Triangle>& tria
       active_[node] = 1;
     }
   int next = 0;
-  for (std::size_t node = 0; node < nodes.size(); ++node) {
+  for (std::size_t node = 0; node < constraints.size(); ++node) {
     dofs_[node].fill(-1);
     if (!active_[node]) continue;
     ++activeNodes_;
-    const bool wall = nodes.flags[node] & NodeFlag::wall;
-    const bool freeSurface = !wall && (nodes.flags[node] & NodeFlag::freeSurface);
-    for (int i = 0; i < dim; ++i)
-      if (!wall) dofs_[node][i] = next++;
-    if (!freeSurface) dofs_[node][pressureComponent] = next++;
+    for (int c = 0; c < dofsPerNode; ++c)
+      if (!constraints[node].isFixed(c)) dofs_[node][c] = next++;
   }
   size_ = next;
 }

@@ -4,26 +4,27 @@
 // sparse matrix banded-ish and its 3x3 node blocks contiguous (doc/theory.md, "Cost of a
 // step").
 //
-// Only nodes used by at least one triangle get unknowns. Constrained values are left out
-// of the system (numbered -1); all of them are zero, so no lifting term is needed:
-//   - wall nodes: u = 0 (no-slip);
-//   - free-surface particles: p = 0 (traction-free surface).
-// Slip walls (paper eq. 4, doc/theory.md "Boundary conditions") go here per patch (Nodes::patch): a
-// slip wall node keeps its velocity unknowns, rotated to its wall's (normal, tangent) frame, with
-// only the normal one constrained; the Robin traction is then a boundary-edge term added by the
-// assembler over that patch's wall segments.
+// Only nodes used by at least one triangle get unknowns. The values the constraints fix
+// (fem/WallConditions.hpp: u = 0 on a noSlip wall node, p = 0 on a free-surface particle)
+// are left out of the system (numbered -1); all of them are zero, so no lifting term is
+// needed. A slip wall (paper eq. 4) will keep its nodes' velocity unknowns, rotated to the
+// wall's (normal, tangent) frame (fem/WallNormals.hpp), with only the normal one fixed; the
+// Robin traction is then a boundary-edge term of the assembler over that patch's segments.
 #include <array>
 #include <vector>
 
 #include "core/CaseState.hpp"
 #include "fem/P1Element.hpp"
+#include "fem/WallConditions.hpp"
 
 namespace pfem::fem {
 
 class DofNumbering {
  public:
   DofNumbering() = default;
-  DofNumbering(const Nodes& nodes, const std::vector<Triangle>& triangles);
+  // constraints: one per node (WallConditions::constraints).
+  DofNumbering(const std::vector<NodeConstraint>& constraints,
+               const std::vector<Triangle>& triangles);
 
   int size() const { return size_; }  // number of unknowns
   std::size_t nodeCount() const { return dofs_.size(); }

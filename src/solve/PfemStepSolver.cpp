@@ -41,6 +41,7 @@ std::uint64_t connectivityFingerprint(const Nodes& nodes, const std::vector<Tria
 struct PfemStepSolver::Impl {
   StepSettings settings;
   MaterialLaws laws;
+  fem::WallConditions wallConditions;
   std::unique_ptr<LinearSolver> linearSolver;
   FixedPointIteration fixedPoint;
 
@@ -74,8 +75,12 @@ struct PfemStepSolver::Impl {
   std::string mapFailure;
   double assemblySeconds = 0.0, linearSeconds = 0.0;
 
-  Impl(const StepSettings& s, const TransportProperties& transport)
-      : settings(s), laws(transport), linearSolver(makeLinearSolver(s.linearSolver)) {}
+  Impl(const StepSettings& s, const TransportProperties& transport,
+       const fem::WallConditions& walls)
+      : settings(s),
+        laws(transport),
+        wallConditions(walls),
+        linearSolver(makeLinearSolver(s.linearSolver)) {}
 
   void mapMaterials(const Nodes& nodes) {
     lawOfMaterial.clear();
@@ -150,7 +155,7 @@ struct PfemStepSolver::Impl {
 
   void setConnectivity(const Nodes& nodes, const std::vector<Triangle>& triangles) {
     mapMaterials(nodes);
-    dofs = fem::DofNumbering(nodes, triangles);
+    dofs = fem::DofNumbering(wallConditions.constraints(nodes), triangles);
     assembler.buildPattern(dofs, triangles);
     computeElementProperties(nodes, triangles);
     needsAnalysis = true;
@@ -304,8 +309,9 @@ struct PfemStepSolver::Impl {
   }
 };
 
-PfemStepSolver::PfemStepSolver(const StepSettings& settings, const TransportProperties& transport)
-    : impl_(std::make_unique<Impl>(settings, transport)) {}
+PfemStepSolver::PfemStepSolver(const StepSettings& settings, const TransportProperties& transport,
+                               const fem::WallConditions& wallConditions)
+    : impl_(std::make_unique<Impl>(settings, transport, wallConditions)) {}
 
 PfemStepSolver::~PfemStepSolver() = default;
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/CaseState.hpp"
+#include "fem/WallConditions.hpp"
 #include "materials/TransportProperties.hpp"
 #include "solve/StepSettings.hpp"
 
@@ -34,8 +35,10 @@ struct StepReport {
 
 class PfemStepSolver {
  public:
-  // InputError when a phase's transportModel is not available.
-  PfemStepSolver(const StepSettings& settings, const TransportProperties& transport);
+  // InputError when a phase's transportModel is not available. wallConditions: each
+  // patch's (default: every wall noSlip).
+  PfemStepSolver(const StepSettings& settings, const TransportProperties& transport,
+                 const fem::WallConditions& wallConditions = fem::WallConditions{});
   ~PfemStepSolver();
   PfemStepSolver(const PfemStepSolver&) = delete;
   PfemStepSolver& operator=(const PfemStepSolver&) = delete;

@@ -33,7 +33,7 @@ struct SaddleSystem {
     o.wallRows = 16;
     o.jitter = jitter;
     state = makeLatticeTank(o);
-    dofs = fem::DofNumbering(state.nodes, state.triangles);
+    dofs = fem::DofNumbering(fem::WallConditions().constraints(state.nodes), state.triangles);
     assembler.buildPattern(dofs, state.triangles);
     isPressure.assign(dofs.size(), false);
     for (std::size_t n = 0; n < state.nodes.size(); ++n)

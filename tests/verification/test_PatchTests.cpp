@@ -164,7 +164,7 @@ Eigen::VectorXd patchResidual(const Patch& patch, const Tensor& L, const Vector&
 
 TEST(ConsistencyPatch, LinearFieldsInBalanceGiveZeroResidual) {
   const Patch patch = irregularPatch();
-  const fem::DofNumbering dofs(patch.nodes, patch.triangles);
+  const fem::DofNumbering dofs(fem::WallConditions().constraints(patch.nodes), patch.triangles);
   ASSERT_EQ(dofs.size(), 3 * static_cast<int>(patch.nodes.size()));
   Tensor L;
   L << 0.8, -1.3, 2.1, -0.8;  // trace 0: divergence-free, with rotation and shear
@@ -183,7 +183,7 @@ TEST(ConsistencyPatch, LinearFieldsInBalanceGiveZeroResidual) {
 
 TEST(ConsistencyPatch, PressureGradientAndDivergenceAreExact) {
   const Patch patch = irregularPatch();
-  const fem::DofNumbering dofs(patch.nodes, patch.triangles);
+  const fem::DofNumbering dofs(fem::WallConditions().constraints(patch.nodes), patch.triangles);
   Tensor L;
   L << 1.5, 0.4, -0.6, 0.5;  // div u = 2
   const Vector G(350.0, -9810.0);
@@ -211,7 +211,7 @@ TEST(ConsistencyPatch, PressureGradientAndDivergenceAreExact) {
 
 TEST(SystemMatrix, SymmetricQuasiDefiniteWithoutInertiaTerm) {
   const CaseState state = column(0.2);
-  const fem::DofNumbering dofs(state.nodes, state.triangles);
+  const fem::DofNumbering dofs(fem::WallConditions().constraints(state.nodes), state.triangles);
   fem::SystemAssembler assembler;
   assembler.buildPattern(dofs, state.triangles);
   std::vector<Vector> velocity(state.nodes.size());
@@ -244,7 +244,7 @@ TEST(SystemMatrix, SymmetricQuasiDefiniteWithoutInertiaTerm) {
 
 TEST(SystemMatrix, MatrixFreeResidualEqualsAssembledOne) {
   const CaseState state = column(0.2);
-  const fem::DofNumbering dofs(state.nodes, state.triangles);
+  const fem::DofNumbering dofs(fem::WallConditions().constraints(state.nodes), state.triangles);
   fem::SystemAssembler assembler;
   assembler.buildPattern(dofs, state.triangles);
   std::vector<Vector> velocity(state.nodes.size());

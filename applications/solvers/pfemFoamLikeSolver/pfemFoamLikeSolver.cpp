@@ -8,6 +8,7 @@
 #include "core/InputError.hpp"
 #include "core/Stopwatch.hpp"
 #include "fem/BodyForce.hpp"
+#include "fem/WallConditions.hpp"
 #include "io/Arguments.hpp"
 #include "io/CaseFiles.hpp"
 #include "io/Dictionary.hpp"
@@ -43,6 +44,15 @@ void checkMaterials(const CaseState& state, const TransportProperties& transport
                      " ) differ from constant/transportProperties (" + inDict +
                      " ); re-run blockPfemMesh");
   }
+}
+
+// constant/wallConditions when the case has one; otherwise every wall is noSlip.
+fem::WallConditions readWallConditions(const fs::path& caseDir,
+                                       const std::vector<std::string>& patchNames) {
+  const fs::path file = caseDir / "constant" / "wallConditions";
+  if (!fs::exists(file)) return fem::WallConditions(patchNames);
+  const Dictionary dict = Dictionary::fromFile(file);
+  return fem::WallConditions::read(&dict, patchNames);
 }
 
 // The time folders and the post-processing files: each write saves the restart state of
@@ -112,6 +122,7 @@ int main(int argc, char** argv) {
     const fs::path startFolder = startTimeFolder(caseDir, control);
     CaseState state = readTimeFolder(startFolder);
     checkMaterials(state, transport, startFolder);
+    const fem::WallConditions walls = readWallConditions(caseDir, state.nodes.patchNames);
     const std::string startName = startFolder.filename().string();
     if (!control.running(state.time))
       throw InputError("the start time " + startName + " is not before endTime " +
@@ -119,7 +130,7 @@ int main(int argc, char** argv) {
     protectLaterResults(caseDir, state.time, startName, args.flag("overwrite"));
 
     // The objects of the loop; those with restart state take it from the start folder.
-    PfemStepSolver stepSolver(stepSettings, transport);
+    PfemStepSolver stepSolver(stepSettings, transport, walls);
     Remesher remesher(controls.remeshing);
     remesher.restore(state);
     ParticleMotion motion(state, controls.wallClearance, controls.domain);
