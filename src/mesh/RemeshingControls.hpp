@@ -1,8 +1,16 @@
 #pragma once
 // The `remeshing` controls of system/pfemSolution (read by solve/PfemSolutionControls, whose
 // header shows the dictionary): they live with the mesh code that uses them.
+#include <string>
+
+#include "io/Dictionary.hpp"
 
 namespace pfem {
+
+// The one range of alpha that the solver and blockPfemMesh accept: alpha at `key` of `dict`
+// (or `fallback` when absent), InputError at the key unless it is a number >= 1/sqrt(2)
+// (below that even the triangles of a square lattice are rejected).
+double readAlpha(const Dictionary& dict, const std::string& key, double fallback);
 
 struct RemeshingControls {
   double alpha = 1.3;

@@ -21,9 +21,7 @@ PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
                   "maxStepsBetweenRemeshes", "remeshEveryStep", "minParticleDistance",
                   "maxEdgeLength"});
     RemeshingControls& m = c.remeshing;
-    m.alpha = positive(*r, "alpha", m.alpha);
-    if (m.alpha < 1.0 / std::sqrt(2.0))
-      r->error("alpha", "alpha below 1/sqrt(2) rejects even the triangles of a square lattice");
+    m.alpha = readAlpha(*r, "alpha", m.alpha);
     m.qualityDrop = r->getOrDefault<double>("qualityDrop", m.qualityDrop);
     if (!(m.qualityDrop >= 0 && m.qualityDrop < 1))
       r->error("qualityDrop", "expected a fraction in [0, 1)");

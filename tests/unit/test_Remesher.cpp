@@ -1,6 +1,7 @@
 // The remesh sequence (merge, triangulate, insert) and its restart state.
 #include <gtest/gtest.h>
 
+#include "core/InputError.hpp"
 #include "mesh/MaterialAreas.hpp"
 #include "mesh/Remesher.hpp"
 #include "support/LatticeTank.hpp"
@@ -76,4 +77,15 @@ TEST(Remesher, RestartStateRoundTrips) {
   pending.restore(state);
   EXPECT_TRUE(pending.due());
   EXPECT_EQ(pending.reason(), "start");
+}
+
+TEST(RemeshingControls, AlphaIsReadWithTheRangeTheSolverAndTheMesherShare) {
+  const auto read = [](const std::string& text) {
+    return readAlpha(Dictionary::fromString(text, "pfemSolution"), "alpha", 1.3);
+  };
+  EXPECT_EQ(read(""), 1.3);
+  EXPECT_EQ(read("alpha 1.2;"), 1.2);
+  EXPECT_EQ(read("alpha 0.7072;"), 0.7072);  // just above 1/sqrt(2) = 0.70711
+  EXPECT_THROW(read("alpha 0.7;"), InputError);
+  EXPECT_THROW(read("alpha -1;"), InputError);
 }
