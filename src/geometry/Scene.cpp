@@ -28,6 +28,25 @@ std::string joined(const std::vector<std::string>& words) {
   return s;
 }
 
+// Sizes blockPfemMesh refuses before allocating anything: a case the machine could not run
+// (the solver needs about 1 kB per node; 24 GB hold some 2e7 nodes), or a lattice over a
+// body's bounding box whose marks alone would not fit.
+constexpr double maxNodes = 2e7;
+constexpr double maxLatticePoints = 2e8;
+// Coordinates beyond this many spacings from the origin: lattice and cell indices would no
+// longer be exact in 64-bit integers and doubles (and no case is that large).
+constexpr double maxCoordinateInSpacings = 1e12;
+
+void checkCoordinates(const Dictionary& dict, const std::string& key,
+                      const std::vector<Vector>& points, double h) {
+  for (const Vector& p : points)
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > maxCoordinateInSpacings * h)
+      dict.error(key, "the point " + format(p) + " is " + number(p.cwiseAbs().maxCoeff() / h) +
+                          " spacings h = " + number(h) + " from the origin, more than " +
+                          number(maxCoordinateInSpacings) +
+                          ": a coordinate or the spacing is wrong");
+}
+
 // A spacing entry must be a positive length.
 double readSpacing(const Dictionary& dict, const std::string& key) {
   const double h = dict.get<double>(key);
@@ -69,6 +88,14 @@ Wall readWall(const Dictionary& dict, const std::string& name,
     if (wall.segmentStart(s) == wall.segmentEnd(s))
       dict.error("points", "segment " + std::to_string(s) + " has zero length (point " +
                                format(wall.segmentStart(s)) + " repeated)");
+  checkCoordinates(dict, "points", wall.points, wall.spacing);
+  double nodes = 0;
+  for (std::size_t s = 0; s < wall.segmentCount(); ++s)
+    nodes += (wall.segmentEnd(s) - wall.segmentStart(s)).norm() / wall.spacing;
+  if (nodes > maxNodes)
+    dict.error("spacing", "wall '" + name + "' would have " + number(nodes) +
+                              " nodes at spacing h = " + number(wall.spacing) + ", more than the " +
+                              number(maxNodes) + " a case can hold; make h larger");
   return wall;
 }
 
@@ -128,6 +155,15 @@ Body readBody(const Dictionary& dict, const std::string& name,
     if (signedArea(body.boundary) == 0.0) dict.error("points", "the polygon has no area");
     if (signedArea(body.boundary) < 0.0) std::reverse(body.boundary.begin(), body.boundary.end());
   }
+  checkCoordinates(dict, body.shape == BodyShape::box ? "max" : "points", body.boundary,
+                   body.spacing);
+  const BoundingBox box = boundingBox(body.boundary);
+  const double lattice = ((box.max.x() - box.min.x()) / body.spacing + 1) *
+                         ((box.max.y() - box.min.y()) / body.spacing + 1);
+  if (lattice > maxLatticePoints || body.area() / (body.spacing * body.spacing) > maxNodes)
+    dict.error("spacing", "body '" + name + "' would need " + number(lattice) +
+                              " lattice points at spacing h = " + number(body.spacing) +
+                              " (a case holds " + number(maxNodes) + " nodes); make h larger");
   return body;
 }
 
@@ -147,8 +183,43 @@ void checkTopLevelKeys(const Dictionary& dict) {
   }
 }
 
-// The relative size below which two pieces count as touching rather than overlapping.
+// The relative size below which two bodies count as touching rather than overlapping.
 constexpr double contactTolerance = 1e-6;
+
+// Moves the body's vertices that lie within onWallTolerance h of a wall onto it (onto the
+// wall's corner when that is as near), so that a body drawn against a sloping or curved
+// wall with rounded coordinates rests on it exactly; vertices that then coincide are merged.
+void attachToWalls(Body& body, const std::vector<Wall>& walls) {
+  const double reach = onWallTolerance * body.spacing;
+  for (Vector& v : body.boundary) {
+    double closest = reach;
+    Vector target = v;
+    bool onCorner = false;
+    for (const Wall& wall : walls)
+      for (const Vector& corner : wall.points)
+        if (const double d = (corner - v).norm(); d <= reach && (!onCorner || d < closest))
+          closest = d, target = corner, onCorner = true;
+    if (!onCorner)
+      for (const Wall& wall : walls)
+        for (std::size_t s = 0; s < wall.segmentCount(); ++s) {
+          const Vector& a = wall.segmentStart(s);
+          const Vector ab = wall.segmentEnd(s) - a;
+          const double t = std::clamp((v - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+          const Vector q = a + t * ab;
+          if (const double d = (q - v).norm(); d <= closest) closest = d, target = q;
+        }
+    v = target;
+  }
+  Polygon merged;
+  for (const Vector& v : body.boundary)
+    if (merged.empty() || v != merged.back()) merged.push_back(v);
+  while (merged.size() > 1 && merged.back() == merged.front()) merged.pop_back();
+  if (merged.size() < 3 || signedArea(merged) <= 0.0)
+    throw InputError(body.where, body.keyPath,
+                     "body '" + body.name + "' has no area left once its vertices within " +
+                         number(onWallTolerance) + " h of a wall are put on the wall");
+  body.boundary = merged;
+}
 
 }  // namespace
 
@@ -180,6 +251,7 @@ Scene Scene::read(const Dictionary& dict, const std::vector<std::string>& materi
     scene.bodies.push_back(readBody(bodies.subDict(name), name, defaultSpacing, materialNames));
   }
   if (scene.bodies.empty()) dict.error("bodies", "no bodies: give at least one body");
+  for (Body& body : scene.bodies) attachToWalls(body, scene.walls);
   return scene;
 }
 
@@ -196,7 +268,7 @@ void Scene::checkArrangement() const {
     for (const Wall& wall : walls)
       for (std::size_t s = 0; s < wall.segmentCount(); ++s)
         if (segmentCrossesInterior(wall.segmentStart(s), wall.segmentEnd(s), body.boundary,
-                                   contactTolerance * body.spacing))
+                                   onWallTolerance * body.spacing))
           throw InputError(body.where, body.keyPath,
                            "body '" + body.name + "' crosses wall '" + wall.name +
                                "': its segment " + format(wall.segmentStart(s)) + "-" +
@@ -248,32 +320,38 @@ PlacedNodes placeNodes(const Scene& scene, const std::vector<std::string>& mater
   Nodes& nodes = state.nodes;
 
   // Particles first (into their own arrays), so the node arrays are sized once.
-  std::vector<LineSegment> keepAwayFrom;
+  std::vector<LineSegment> walls, earlierBodies;
   for (const Wall& wall : scene.walls)
     for (std::size_t s = 0; s < wall.segmentCount(); ++s)
-      keepAwayFrom.push_back({wall.segmentStart(s), wall.segmentEnd(s)});
+      walls.push_back({wall.segmentStart(s), wall.segmentEnd(s)});
   std::vector<std::vector<Vector>> particles;
   std::size_t particleCount = 0;
   for (const Body& body : scene.bodies) {
-    particles.push_back(fillWithLattice(body.boundary, body.spacing, keepAwayFrom));
+    particles.push_back(fillBody(body.boundary, body.spacing, walls, earlierBodies));
     if (particles.back().empty())
       throw InputError(body.where, body.keyPath,
                        "no particle fits in body '" + body.name +
                            "' with spacing h = " + number(body.spacing) +
                            ": every lattice point is outside it or closer than h/2 to a wall "
-                           "or to an earlier body; make it larger or h smaller");
+                           "or to an earlier body, and its free sides closer than h/4 to a wall; "
+                           "make it larger or h smaller");
     particleCount += particles.back().size();
     placed.particlesPerBody.push_back(particles.back().size());
     // Later bodies keep h/2 away from this one, so a shared side gets one row of particles.
     for (std::size_t k = 0; k < body.boundary.size(); ++k)
-      keepAwayFrom.push_back({body.boundary[k], body.boundary[(k + 1) % body.boundary.size()]});
+      earlierBodies.push_back({body.boundary[k], body.boundary[(k + 1) % body.boundary.size()]});
   }
 
+  // A body's vertex on a wall (where a free surface meets a sloping bank, say) is a wall
+  // node, so that the free surface ends on the wall at its own level.
+  std::vector<Vector> bodyVertices;
+  for (const Body& body : scene.bodies)
+    bodyVertices.insert(bodyVertices.end(), body.boundary.begin(), body.boundary.end());
   std::vector<WallDiscretization> discretized;
   std::size_t wallNodeBound = 0;
   double smallestWallSpacing = 1e300;
   for (const Wall& wall : scene.walls) {
-    discretized.push_back(discretizeWall(wall));
+    discretized.push_back(discretizeWall(wall, bodyVertices));
     wallNodeBound += discretized.back().nodes.size();
     smallestWallSpacing = std::min(smallestWallSpacing, wall.spacing);
   }

@@ -13,8 +13,8 @@ const std::string stepsKey = "stepsSinceRemesh";
 const std::string alphaKey = "meshAlpha";
 }  // namespace
 
-Remesher::Remesher(const RemeshingControls& controls)
-    : controls_(controls), mesher_(controls.alpha), criterion_(controls) {}
+Remesher::Remesher(const RemeshingControls& controls, const Vector& up)
+    : controls_(controls), mesher_(controls.alpha, up), criterion_(controls) {}
 
 void Remesher::restore(const CaseState& state) {
   const auto& saved = state.solverState;

@@ -31,7 +31,8 @@ struct RemeshReport {
 
 class Remesher {
  public:
-  explicit Remesher(const RemeshingControls& controls);
+  // up: the direction against gravity, or zero (see AlphaShapeMesher).
+  explicit Remesher(const RemeshingControls& controls, const Vector& up = Vector::Zero());
 
   // Takes the mesh and the criterion's state from a time folder this solver wrote, when it
   // holds them, was meshed with the same alpha and no remesh was due; otherwise the first

@@ -3,6 +3,8 @@
 #include "io/NameTable.hpp"
 #include "post/CentreOfMass.hpp"
 #include "post/FrontPosition.hpp"
+#include "post/Runup.hpp"
+#include "post/SurfaceElevation.hpp"
 
 namespace pfem {
 
@@ -20,7 +22,10 @@ std::unique_ptr<FunctionObject> make(const std::string& name, const Dictionary& 
 // Every function a case can ask for, by its `type`.
 const NameTable<Factory>& functionTypes() {
   static const NameTable<Factory> table(
-      "type", {{"frontPosition", &make<FrontPosition>}, {"centreOfMass", &make<CentreOfMass>}});
+      "type", {{"frontPosition", &make<FrontPosition>},
+               {"centreOfMass", &make<CentreOfMass>},
+               {"runup", &make<Runup>},
+               {"surfaceElevation", &make<SurfaceElevation>}});
   return table;
 }
 

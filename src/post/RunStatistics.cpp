@@ -12,7 +12,7 @@ RunStatistics::RunStatistics(std::size_t materials, double startTime, const Stop
 
 void RunStatistics::remeshed(const RemeshReport& report) {
   merged_ += report.merged;
-  removed_ += report.removedAtWalls;
+  removedAtWalls_ += report.removedAtWalls;
   inserted_ += report.inserted;
   // A remesh before the run's first step is none of its doing: at a fresh start it makes
   // the mesh that V0 is measured on.
@@ -59,9 +59,10 @@ void RunStatistics::printSummary(const CaseState& state, int timePrecision,
   std::printf("  nonlinear iterations %ld (%.2f per step), matrix factorizations %ld\n",
               iterations_, double(iterations_) / std::max(steps_, 1L), factorizations_);
   std::printf(
-      "  particles removed   %zu (left the domain or met a wall node), merged %zu, "
+      "  particles removed   %zu (%zu left the domain, %zu met a wall node), merged %zu, "
       "added %zu, wall corrections %zu; %zu nodes at the end\n",
-      removed_, merged_, inserted_, wallCorrections_, state.nodes.size());
+      removed_ + removedAtWalls_, removed_, removedAtWalls_, merged_, inserted_, wallCorrections_,
+      state.nodes.size());
   for (std::size_t m = 0; m < audit.names().size(); ++m)
     std::printf(
         "  volume drift %-10s max %.3e  final %+.3e  (|V - V0|/V0), of which "

@@ -45,7 +45,7 @@ class RunStatistics {
   Stopwatch wall_;
   double startTime_;
   long steps_ = 0, remeshes_ = 0, iterations_ = 0, retries_ = 0, factorizations_ = 0;
-  std::size_t removed_ = 0, wallCorrections_ = 0, merged_ = 0, inserted_ = 0;
+  std::size_t removed_ = 0, removedAtWalls_ = 0, wallCorrections_ = 0, merged_ = 0, inserted_ = 0;
   std::vector<double> remeshVolumeChange_;
   double meshingSeconds_ = 0, assemblySeconds_ = 0, linearSolveSeconds_ = 0, outputSeconds_ = 0;
 };

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "support/CaseRunner.hpp"
 #include "support/DampedOscillation.hpp"
@@ -27,11 +28,7 @@ TEST(SloshingTank, PeriodMatchesLinearTheory) {
 
   const auto rows = CaseRunner::table(c.dir() / "postProcessing/centre/0/centreOfMass.dat");
   ASSERT_GT(rows.size(), 50u);
-  std::vector<double> t, x;
-  for (const auto& r : rows) {
-    t.push_back(r[0]);
-    x.push_back(r[1]);
-  }
+  const std::vector<double> t = CaseRunner::column(rows, 0), x = CaseRunner::column(rows, 1);
   const double g = 9.81, L = 0.4, depth = 0.2, k = M_PI / L;
   const double omega = std::sqrt(g * k * std::tanh(k * depth));
   const auto fit = pfem::test::fitDampedOscillation(t, x, omega);
@@ -46,4 +43,19 @@ TEST(SloshingTank, PeriodMatchesLinearTheory) {
   const double period = 2 * M_PI / fit.omega, theory = 2 * M_PI / omega;
   RecordProperty("period", std::to_string(period));
   EXPECT_NEAR(period, theory, 0.03 * theory) << "period " << period << " s, theory " << theory;
+
+  // The wave gauge at the left wall (x = h/2, src/post/SurfaceElevation.hpp) sees the same
+  // mode: its fitted period within 1% of the centroid's, and the fitted amplitude at t = 0
+  // within 5% of the initial elevation there above the mean depth, A = 15 mm.
+  const auto gauges = CaseRunner::table(c.dir() / "postProcessing/gauges/0/elevation.dat");
+  ASSERT_GT(gauges.size(), 50u);
+  const auto wall = pfem::test::fitDampedOscillation(CaseRunner::column(gauges, 0),
+                                                     CaseRunner::column(gauges, 1), omega);
+  const double wallPeriod = 2 * M_PI / wall.omega;
+  RecordProperty("wallGaugePeriod", std::to_string(wallPeriod));
+  std::printf("centroid period %.4f s, wall gauge period %.4f s, amplitude %.2f mm, mean %.4f m\n",
+              period, wallPeriod, 1e3 * wall.amplitude, wall.mean);
+  EXPECT_NEAR(wallPeriod, period, 0.01 * period) << "gauge " << wallPeriod << " s";
+  EXPECT_NEAR(wall.amplitude, 0.015, 0.05 * 0.015) << "gauge amplitude " << wall.amplitude;
+  EXPECT_NEAR(wall.mean, depth, 0.1 * 0.015);
 }

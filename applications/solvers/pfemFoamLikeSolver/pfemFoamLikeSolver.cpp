@@ -12,6 +12,7 @@
 #include "io/Arguments.hpp"
 #include "io/CaseFiles.hpp"
 #include "io/Dictionary.hpp"
+#include "io/Gravity.hpp"
 #include "io/RunProtection.hpp"
 #include "io/Time.hpp"
 #include "io/TimeFolderWriter.hpp"
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
 
     // The objects of the loop; those with restart state take it from the start folder.
     PfemStepSolver stepSolver(stepSettings, transport, walls);
-    Remesher remesher(controls.remeshing);
+    Remesher remesher(controls.remeshing, upwards(bodyForce.gravity()));
     remesher.restore(state);
     ParticleMotion motion(state, controls.wallClearance, controls.domain);
     WriteSchedule writes(control, state.time, state.timeIndex);
