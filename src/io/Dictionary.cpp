@@ -32,12 +32,30 @@ bool hasRegexMetacharacters(const std::string& key) {
   return key.find_first_of(".^$*+?()[]{}|\\") != std::string::npos;
 }
 
-bool patternMatches(const std::string& pattern, const std::string& key) {
-  try {
-    return std::regex_match(key, std::regex(pattern));
-  } catch (const std::regex_error&) {
-    return false;  // patterns are checked when read, so this is not reached
-  }
+}  // namespace
+
+struct CompiledPattern {
+  std::regex regex;
+};
+
+namespace {
+
+// libstdc++'s default (depth-first) matcher recurses once per character matched and
+// backtracks exponentially on patterns such as "(a|a)*b"; its breadth-first matcher,
+// chosen by the __polynomial flag, takes time (key length) x (pattern size) and stack in
+// the pattern size only. It refuses back-references (\1), which no key needs.
+std::shared_ptr<const CompiledPattern> compilePattern(const std::string& pattern) {
+#ifdef __GLIBCXX__
+  constexpr auto flags = std::regex::ECMAScript | std::regex_constants::__polynomial;
+#else
+  constexpr auto flags = std::regex::ECMAScript;
+#endif
+  return std::make_shared<const CompiledPattern>(CompiledPattern{std::regex(pattern, flags)});
+}
+
+// A key longer than any key may be (DictionaryLimits::keyLength) matches no pattern.
+bool patternMatches(const CompiledPattern& pattern, const std::string& key) {
+  return key.size() <= DictionaryLimits::keyLength && std::regex_match(key, pattern.regex);
 }
 
 std::string itemText(const ValueItem& item) {
@@ -237,6 +255,11 @@ std::string nearestKey(const std::string& key, const std::vector<std::string>& c
   std::size_t bestDistance = allowed + 1;
   for (const std::string& candidate : candidates) {
     if (candidate == key) continue;
+    // The edit distance is at least the difference in length: long keys cost nothing.
+    const std::size_t lengthDifference = candidate.size() > key.size()
+                                             ? candidate.size() - key.size()
+                                             : key.size() - candidate.size();
+    if (lengthDifference >= bestDistance) continue;
     const std::size_t distance = editDistance(key, candidate);
     if (distance < bestDistance) {
       bestDistance = distance;
@@ -346,6 +369,12 @@ class DictionaryParser {
     Dictionary root;
     root.where_ = SourceLocation{fileName, 0, 0};
     parser.scopes_.push_back(&root);
+    if (text.size() > DictionaryLimits::fileBytes)
+      throw InputError(root.where_, "",
+                       "the dictionary is larger than " +
+                           std::to_string(DictionaryLimits::fileBytes >> 20) +
+                           " MB, the reader's limit");
+    parser.bytesRead_ = text.size();
     Tokenizer tokenizer(std::move(text), fileName);
     parser.parseBody(tokenizer, root, nullptr, false);
     return root;
@@ -357,6 +386,65 @@ class DictionaryParser {
   std::vector<std::string> includeChainNames_;       // the same, as named
   std::string errorKeyPath_;                         // named by errors right now
   SourceLocation lastEnd_;                           // just after the last token read
+  int depth_ = 0;                                    // sub-dictionaries and lists open
+  int includeDepth_ = 0;                             // #include files open
+  std::size_t valueItems_ = 0;                       // values and entries made so far
+  std::uintmax_t bytesRead_ = 0;                     // the file and its includes
+
+  // One more level of nesting at `where` (a '{' or '('); the caller calls leave().
+  void enter(const SourceLocation& where) {
+    if (depth_ >= DictionaryLimits::nestingDepth)
+      fail(where, "nested more than " + std::to_string(DictionaryLimits::nestingDepth) +
+                      " levels deep (sub-dictionaries and lists together), the reader's limit");
+    ++depth_;
+  }
+  void leave() { --depth_; }
+
+  // Checks that `levels` more levels below the current one stay within the limit (for
+  // what a macro copies in).
+  void checkDepthBelow(int levels, const SourceLocation& where, const std::string& what) {
+    if (depth_ + levels > DictionaryLimits::nestingDepth)
+      fail(where, what + " would nest " + std::to_string(depth_ + levels) +
+                      " levels deep (sub-dictionaries and lists together); the reader's limit is " +
+                      std::to_string(DictionaryLimits::nestingDepth));
+  }
+
+  // Accounts for `count` more values or entries, before they are made.
+  void charge(double count, const SourceLocation& where, const std::string& what) {
+    if (count > static_cast<double>(DictionaryLimits::valueItems - valueItems_))
+      fail(where, what + " would make the dictionary hold more than " +
+                      std::to_string(DictionaryLimits::valueItems) +
+                      " values and entries, the reader's limit");
+    valueItems_ += static_cast<std::size_t>(count);
+  }
+
+  // Levels of lists in an item (0 for a number, word or string); bounded by the limit.
+  static int depthOf(const ValueItem& item) {
+    int deepest = 0;
+    for (const ValueItem& inner : item.items) deepest = std::max(deepest, depthOf(inner));
+    return item.kind == ValueItem::Kind::list ? deepest + 1 : 0;
+  }
+  static int depthOf(const Dictionary& dict) {
+    int deepest = 0;
+    for (const Entry& entry : dict.entries_) {
+      if (entry.dict_) deepest = std::max(deepest, depthOf(*entry.dict_) + 1);
+      for (const ValueItem& item : entry.items_) deepest = std::max(deepest, depthOf(item));
+    }
+    return deepest;
+  }
+  static std::size_t sizeOf(const ValueItem& item) {
+    std::size_t size = 1;
+    for (const ValueItem& inner : item.items) size += sizeOf(inner);
+    return size;
+  }
+  static std::size_t sizeOf(const Dictionary& dict) {
+    std::size_t size = 0;
+    for (const Entry& entry : dict.entries_) {
+      size += 1 + (entry.dict_ ? sizeOf(*entry.dict_) : 0);
+      for (const ValueItem& item : entry.items_) size += sizeOf(item);
+    }
+    return size;
+  }
 
   [[noreturn]] void fail(const SourceLocation& where, const std::string& message) const {
     throw InputError(where, errorKeyPath_, message);
@@ -427,28 +515,37 @@ class DictionaryParser {
 
   void parseEntry(Tokenizer& tokenizer, Dictionary& dict, const Token& key,
                   bool dropFoamFileHeader) {
+    if (key.text.size() > DictionaryLimits::keyLength)
+      fail(key.where, "a key of " + std::to_string(key.text.size()) +
+                          " characters: keys may have at most " +
+                          std::to_string(DictionaryLimits::keyLength));
     Entry entry;
     entry.key_ = key.text;
     entry.keyPath_ = joinPath(dict.keyPath_, key.text);
     entry.where_ = key.where;
     entry.regexKey_ = key.kind == Token::Kind::string && hasRegexMetacharacters(key.text);
     errorKeyPath_ = entry.keyPath_;
+    charge(1, key.where, "this entry");
     if (entry.regexKey_) {
       try {
-        std::regex check(key.text);
+        entry.pattern_ = compilePattern(key.text);
       } catch (const std::regex_error& error) {
-        fail(key.where,
-             "invalid regular expression \"" + key.text + "\" as a key: " + error.what());
+        fail(key.where, "invalid regular expression \"" + key.text + "\" as a key: " +
+                            (error.code() == std::regex_constants::error_backref
+                                 ? std::string("back-references such as \\1 are not supported")
+                                 : std::string(error.what())));
       }
     }
     if (peek(tokenizer).is('{')) {
       const Token open = next(tokenizer);
+      enter(open.where);
       auto sub = std::make_shared<Dictionary>();
       sub->keyPath_ = entry.keyPath_;
       sub->where_ = key.where;
       scopes_.push_back(sub.get());
       parseBody(tokenizer, *sub, &open, false);
       scopes_.pop_back();
+      leave();
       entry.dict_ = std::move(sub);
     } else {
       parseValue(tokenizer, entry);
@@ -489,6 +586,9 @@ class DictionaryParser {
         if (source.isDict()) {
           if (entry.items_.empty() && peek(tokenizer).is(';')) {
             next(tokenizer);
+            checkDepthBelow(depthOf(*source.dict_) + 1, macro.where, "'$" + macro.text + "'");
+            charge(static_cast<double>(sizeOf(*source.dict_)), macro.where,
+                   "'$" + macro.text + "'");
             entry.dict_ = clone(*source.dict_, entry.keyPath_, entry.where_);
             return;
           }
@@ -497,7 +597,7 @@ class DictionaryParser {
                                 "('key $" +
                                 macro.text + ";')");
         }
-        splice(source, macro.where, entry.items_);
+        splice(source, macro, entry.items_);
         continue;
       }
       entry.items_.push_back(parseItem(tokenizer, next(tokenizer)));
@@ -505,6 +605,7 @@ class DictionaryParser {
   }
 
   ValueItem parseItem(Tokenizer& tokenizer, const Token& token) {
+    charge(1, token.where, "this value");
     ValueItem item;
     item.where = token.where;
     item.text = token.text;
@@ -543,6 +644,7 @@ class DictionaryParser {
 
   // `( ... )` or `N( ... )`; `count` is the N token.
   ValueItem parseList(Tokenizer& tokenizer, const Token& open, const Token* count) {
+    enter(open.where);
     ValueItem list;
     list.kind = ValueItem::Kind::list;
     list.where = count ? count->where : open.where;
@@ -569,11 +671,12 @@ class DictionaryParser {
         if (source.isDict())
           fail(macro.where, "macro '$" + macro.text +
                                 "' names a sub-dictionary, which cannot be a list element");
-        splice(source, macro.where, list.items);
+        splice(source, macro, list.items);
         continue;
       }
       list.items.push_back(parseItem(tokenizer, next(tokenizer)));
     }
+    leave();
     if (count && static_cast<double>(list.items.size()) != count->number)
       fail(count->where, "the list declares " + count->text + " items but has " +
                              std::to_string(list.items.size()));
@@ -583,14 +686,17 @@ class DictionaryParser {
   // OpenFOAM's uniform list `N{value}`: N copies of one value.
   ValueItem parseUniformList(Tokenizer& tokenizer, const Token& count) {
     const Token open = next(tokenizer);
-    constexpr double largest = 1e7;  // a guard against a typo allocating gigabytes
-    if (count.number > largest)
-      fail(count.where, "the uniform list " + count.text + "{...} is too long (at most 1e7)");
+    enter(open.where);
+    // The count alone refuses 10000000{...} before its value is read.
+    charge(count.number, count.where, "the uniform list " + count.text + "{...}");
     const Token valueToken = next(tokenizer);
     if (valueToken.kind == Token::Kind::end || valueToken.is('}') || valueToken.is(';'))
       fail(valueToken.where, "expected the value of the uniform list " + count.text +
                                  "{value}, found " + valueToken.describe());
     const ValueItem value = parseItem(tokenizer, valueToken);
+    // Each copy of a list value costs its items too (the count was charged above).
+    charge(count.number * static_cast<double>(sizeOf(value) - 1), count.where,
+           "the uniform list " + count.text + "{...}");
     const Token close = next(tokenizer);
     if (!close.is('}'))
       fail(close.where, "expected '}' to close the uniform list " + count.text +
@@ -600,6 +706,7 @@ class DictionaryParser {
     list.kind = ValueItem::Kind::list;
     list.where = count.where;
     list.items.assign(static_cast<std::size_t>(count.number), value);
+    leave();
     return list;
   }
 
@@ -624,6 +731,7 @@ class DictionaryParser {
                               "; " + layout);
       if (token.number != std::floor(token.number) || std::abs(token.number) > 1000)
         fail(token.where, "the dimension exponent '" + token.text + "' is not a small integer");
+      if (dims.items.size() == 7) fail(token.where, "more than 7 dimension exponents; " + layout);
       ValueItem exponent;
       exponent.kind = ValueItem::Kind::number;
       exponent.text = token.text;
@@ -680,6 +788,11 @@ class DictionaryParser {
     }
     if (part >= parts.size() || parts[part].empty())
       fail(macro.where, "macro '$" + name + "' names no key");
+    for (const std::string& key : parts)
+      if (key.size() > DictionaryLimits::keyLength)
+        fail(macro.where, "macro '$" + name + "' names a key of " + std::to_string(key.size()) +
+                              " characters: keys may have at most " +
+                              std::to_string(DictionaryLimits::keyLength));
     const Entry* found = nullptr;
     for (std::size_t i = scope + 1; i-- > 0;) {
       found = scopes_[i]->findEntry(parts[part]);
@@ -721,10 +834,17 @@ class DictionaryParser {
   }
 
   // A value macro's items, placed where the macro is written (errors point at the use).
-  static void splice(const Entry& source, const SourceLocation& where,
-                     std::vector<ValueItem>& into) {
+  void splice(const Entry& source, const Token& macro, std::vector<ValueItem>& into) {
+    int deepest = 0;
+    std::size_t size = 0;
+    for (const ValueItem& item : source.items_) {
+      deepest = std::max(deepest, depthOf(item));
+      size += sizeOf(item);
+    }
+    checkDepthBelow(deepest, macro.where, "'$" + macro.text + "'");
+    charge(static_cast<double>(size), macro.where, "'$" + macro.text + "'");
     for (ValueItem item : source.items_) {
-      relocate(item, where);
+      relocate(item, macro.where);
       into.push_back(std::move(item));
     }
   }
@@ -743,6 +863,8 @@ class DictionaryParser {
                             "to merge, but '" +
                             source.keyPath_ + "' is a value (write 'key $" + macro.text +
                             ";' to copy a value)");
+    checkDepthBelow(depthOf(*source.dict_), macro.where, "'$" + macro.text + "'");
+    charge(static_cast<double>(sizeOf(*source.dict_)), macro.where, "'$" + macro.text + "'");
     const std::shared_ptr<Dictionary> copy = clone(*source.dict_, dict.keyPath_, dict.where_);
     for (Entry& entry : copy->entries_) addEntry(dict, std::move(entry));
   }
@@ -758,24 +880,46 @@ class DictionaryParser {
       duplicate.keyPath_ = joinPath(keyPath, entry.key_);
       if (entry.dict_)
         duplicate.dict_ = clone(*entry.dict_, duplicate.keyPath_, entry.dict_->where_);
-      copy->entries_.push_back(std::move(duplicate));
+      appendEntry(*copy, std::move(duplicate));
     }
     return copy;
   }
 
+  // Appends an entry whose key `dict` does not hold yet, keeping its key indexes.
+  static void appendEntry(Dictionary& dict, Entry entry) {
+    if (entry.regexKey_)
+      dict.patternKeyPositions_.push_back(dict.entries_.size());
+    else
+      dict.exactKeyIndex_.emplace(entry.key_, dict.entries_.size());
+    dict.entries_.push_back(std::move(entry));
+  }
+
   // OpenFOAM's default `#inputMode merge`: a value replaces an earlier one of the same
   // key in place, a sub-dictionary merges into an earlier sub-dictionary.
-  static void addEntry(Dictionary& dict, Entry entry) {
-    for (Entry& existing : dict.entries_) {
-      if (existing.key_ != entry.key_ || existing.regexKey_ != entry.regexKey_) continue;
-      if (existing.dict_ && entry.dict_) {
-        for (Entry& inner : entry.dict_->entries_) addEntry(*existing.dict_, std::move(inner));
+  void addEntry(Dictionary& dict, Entry entry) {
+    Entry* existing = nullptr;
+    if (entry.regexKey_) {
+      for (const std::size_t position : dict.patternKeyPositions_)
+        if (dict.entries_[position].key_ == entry.key_) existing = &dict.entries_[position];
+    } else if (const auto found = dict.exactKeyIndex_.find(entry.key_);
+               found != dict.exactKeyIndex_.end()) {
+      existing = &dict.entries_[found->second];
+    }
+    if (existing) {
+      if (existing->dict_ && entry.dict_) {
+        for (Entry& inner : entry.dict_->entries_) addEntry(*existing->dict_, std::move(inner));
       } else {
-        existing = std::move(entry);
+        *existing = std::move(entry);
       }
       return;
     }
-    dict.entries_.push_back(std::move(entry));
+    // Every lookup of a missing key tries each pattern.
+    if (entry.regexKey_ &&
+        dict.patternKeyPositions_.size() >= DictionaryLimits::patternKeysPerDictionary)
+      throw InputError(entry.where_, entry.keyPath_,
+                       "more than " + std::to_string(DictionaryLimits::patternKeysPerDictionary) +
+                           " pattern keys in one dictionary, the reader's limit");
+    appendEntry(dict, std::move(entry));
   }
 
   void include(Tokenizer& tokenizer, Dictionary& dict, const Token& directive) {
@@ -800,6 +944,18 @@ class DictionaryParser {
       for (const std::string& file : includeChainNames_) chain += file + " -> ";
       fail(directive.where, "include cycle: " + chain + target.string());
     }
+    if (includeDepth_ >= DictionaryLimits::includeDepth)
+      fail(directive.where, "#include nested more than " +
+                                std::to_string(DictionaryLimits::includeDepth) +
+                                " files deep, the reader's limit (this one would include '" +
+                                target.string() + "')");
+    const std::uintmax_t size = fs::file_size(target, error);
+    if (error || size > DictionaryLimits::fileBytes - bytesRead_)
+      fail(directive.where, "the included file '" + target.string() +
+                                "' would make the dictionary and its includes larger than " +
+                                std::to_string(DictionaryLimits::fileBytes >> 20) +
+                                " MB, the reader's limit");
+    bytesRead_ += size;
     std::ifstream in(target, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
@@ -807,7 +963,9 @@ class DictionaryParser {
     includeChain_.push_back(canonical);
     includeChainNames_.push_back(target.string());
     Tokenizer included(text.str(), target.string());
+    ++includeDepth_;
     parseBody(included, dict, nullptr, true);
+    --includeDepth_;
     includeChain_.pop_back();
     includeChainNames_.pop_back();
   }
@@ -843,6 +1001,12 @@ Dictionary Dictionary::fromFile(const std::filesystem::path& file) {
         SourceLocation{file.string()}, "",
         "cannot open the dictionary file '" + file.string() + "'" +
             (std::filesystem::exists(file, error) ? " (not a regular file)" : " (no such file)"));
+  if (const std::uintmax_t size = std::filesystem::file_size(file, error);
+      !error && size > DictionaryLimits::fileBytes)
+    throw InputError(SourceLocation{file.string()}, "",
+                     "the dictionary file '" + file.string() + "' is larger than " +
+                         std::to_string(DictionaryLimits::fileBytes >> 20) +
+                         " MB, the reader's limit");
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -857,11 +1021,11 @@ Dictionary Dictionary::fromString(std::string_view text, const std::string& file
 }
 
 const Entry* Dictionary::findEntry(const std::string& key) const {
-  for (const Entry& entry : entries_)
-    if (!entry.regexKey_ && entry.key_ == key) return &entry;
+  if (const auto exact = exactKeyIndex_.find(key); exact != exactKeyIndex_.end())
+    return &entries_[exact->second];
   // The last pattern defined wins, as in OpenFOAM.
-  for (auto it = entries_.rbegin(); it != entries_.rend(); ++it)
-    if (it->regexKey_ && patternMatches(it->key_, key)) return &*it;
+  for (auto it = patternKeyPositions_.rbegin(); it != patternKeyPositions_.rend(); ++it)
+    if (patternMatches(*entries_[*it].pattern_, key)) return &entries_[*it];
   return nullptr;
 }
 
@@ -931,7 +1095,7 @@ void Dictionary::checkKeys(const std::vector<std::string>& allowed) const {
     if (entry.key_ == "FoamFile") continue;
     if (entry.regexKey_) {
       const bool matchesSome = std::any_of(allowed.begin(), allowed.end(), [&](const auto& key) {
-        return patternMatches(entry.key_, key);
+        return patternMatches(*entry.pattern_, key);
       });
       if (!matchesSome)
         entry.error("the pattern \"" + entry.key_ +

@@ -21,12 +21,18 @@
 // Every error is an InputError naming file, line, column, the key path ("water/rho"),
 // what was found and what was expected. A missing or unknown key gets the nearest
 // valid one: "did you mean 'writeInterval'?".
+//
+// Hostile input is refused before it costs much memory, time or stack: the limits in
+// DictionaryLimits (far beyond what a case needs) each give an InputError naming the
+// limit, and control characters outside comments are refused (never echoed raw).
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "core/InputError.hpp"
@@ -34,6 +40,21 @@
 #include "io/Dimensions.hpp"
 
 namespace pfem {
+
+// What one dictionary file (with its includes) may hold.
+struct DictionaryLimits {
+  // Sub-dictionaries and lists together, counted from the top level (which is 0):
+  // the reader, copies and destructors recurse once per level.
+  static constexpr int nestingDepth = 100;
+  static constexpr int includeDepth = 64;           // files open at once through #include
+  static constexpr std::size_t tokenLength = 4096;  // a word, string, number or macro name
+  static constexpr std::size_t keyLength = 256;     // a key, a pattern key, a macro's key
+  static constexpr int patternKeysPerDictionary = 64;
+  // Values (each number, word, string and list counts one) and entries, after macros and
+  // uniform lists N{value} are expanded: about 200 MB at most.
+  static constexpr std::size_t valueItems = 1'000'000;
+  static constexpr std::uintmax_t fileBytes = 64u << 20;  // a file and its includes together
+};
 
 // One item of a value: a word, a quoted string, a number, a dimension set `[...]`, or a
 // parenthesized list of items.
@@ -48,6 +69,7 @@ struct ValueItem {
 };
 
 class Dictionary;
+struct CompiledPattern;  // a pattern key's regular expression, compiled once
 
 // A `key value;` entry or a `key { ... }` sub-dictionary.
 class Entry {
@@ -77,6 +99,7 @@ class Entry {
   std::string key_, keyPath_;
   SourceLocation where_;
   bool regexKey_ = false;
+  std::shared_ptr<const CompiledPattern> pattern_;  // for regex keys
   std::vector<ValueItem> items_;
   std::shared_ptr<Dictionary> dict_;
 };
@@ -128,6 +151,9 @@ class Dictionary {
   std::string keyPath_;
   SourceLocation where_;
   std::vector<Entry> entries_;  // in file order; a later duplicate key replaces the earlier
+  // Exact keys -> position in entries_: a file of many keys is read in linear time.
+  std::unordered_map<std::string, std::size_t> exactKeyIndex_;
+  std::vector<std::size_t> patternKeyPositions_;  // in entries_, in file order
 };
 
 // The valid key closest to `key` by edit distance, or "" if none is reasonably close.

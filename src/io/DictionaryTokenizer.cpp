@@ -6,6 +6,8 @@
 #include <system_error>
 #include <utility>
 
+#include "io/Dictionary.hpp"
+
 namespace pfem::dictionary_detail {
 
 namespace {
@@ -20,6 +22,13 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isDelimiter(char c) {
   return c == '\0' || isSpace(c) || c == ';' || c == '{' || c == '}' || c == '(' || c == ')' ||
          c == '[' || c == ']' || c == '"';
+}
+
+// Control characters other than white space are refused outside comments, so that no
+// message echoes one to the terminal.
+bool isControl(char c) {
+  const auto code = static_cast<unsigned char>(c);
+  return (code < 0x20 && !isSpace(c)) || code == 0x7f;
 }
 
 }  // namespace
@@ -101,6 +110,20 @@ void Tokenizer::advance() {
   ++position_;
 }
 
+void Tokenizer::take(Token& token, const char* what) {
+  const char c = at(0);
+  if (isControl(c))
+    throw SyntaxError{here(), "a control character (code " +
+                                  std::to_string(static_cast<unsigned char>(c)) + ") in a " + what +
+                                  ": dictionaries are plain text"};
+  if (token.text.size() >= DictionaryLimits::tokenLength)
+    throw SyntaxError{token.where, std::string("a ") + what + " longer than " +
+                                       std::to_string(DictionaryLimits::tokenLength) +
+                                       " characters, the reader's limit"};
+  token.text += c;
+  advance();
+}
+
 void Tokenizer::skipSpaceAndComments() {
   while (position_ < text_.size()) {
     const char c = at(0);
@@ -133,14 +156,10 @@ Token Tokenizer::lex() {
     return token;
   }
   // A word runs to the next delimiter or comment.
-  auto readWord = [this] {
-    std::string word;
+  auto readWord = [this, &token](const char* what) {
     while (position_ < text_.size() && !isDelimiter(at(0)) &&
-           !(at(0) == '/' && (at(1) == '/' || at(1) == '*'))) {
-      word += at(0);
-      advance();
-    }
-    return word;
+           !(at(0) == '/' && (at(1) == '/' || at(1) == '*')))
+      take(token, what);
   };
   const char c = at(0);
   if (c == ';' || c == '{' || c == '}' || c == '(' || c == ')' || c == '[' || c == ']') {
@@ -159,15 +178,13 @@ Token Tokenizer::lex() {
                           "closed on line " +
                               std::to_string(token.where.line)};
       if (at(0) == '\\' && at(1) == '"') {
-        token.text += '"';
-        advance();
-        advance();
+        advance();  // the '"' is taken below
+        take(token, "string");
       } else if (at(0) == '"') {
         advance();
         break;
       } else {
-        token.text += at(0);
-        advance();
+        take(token, "string");
       }
     }
   } else if (c == '#') {
@@ -177,7 +194,7 @@ Token Tokenizer::lex() {
       token.text.assign(1, '{');
       advance();
     } else {
-      token.text = readWord();
+      readWord("directive name");
       if (token.text.empty()) throw SyntaxError{token.where, "expected a directive name after '#'"};
     }
   } else if (c == '$') {
@@ -185,15 +202,12 @@ Token Tokenizer::lex() {
     advance();
     if (at(0) == '{') {
       advance();
-      while (position_ < text_.size() && at(0) != '}' && !isSpace(at(0))) {
-        token.text += at(0);
-        advance();
-      }
+      while (position_ < text_.size() && at(0) != '}' && !isSpace(at(0))) take(token, "macro name");
       if (at(0) != '}')
         throw SyntaxError{token.where, "unterminated macro: '${' opened here has no closing '}'"};
       advance();
     } else {
-      token.text = readWord();
+      readWord("macro name");
     }
     if (token.text.empty())
       throw SyntaxError{token.where, "expected a name after '$' (e.g. $name or $sub/key)"};
@@ -201,7 +215,7 @@ Token Tokenizer::lex() {
     const bool startsNumber = isDigit(c) ||
                               ((c == '+' || c == '-' || c == '.') && isDigit(at(1))) ||
                               ((c == '+' || c == '-') && at(1) == '.' && isDigit(at(2)));
-    token.text = readWord();
+    readWord(startsNumber ? "number" : "word");
     if (token.text.empty())  // only a NUL byte gets here
       throw SyntaxError{token.where, "unexpected character (code " +
                                          std::to_string(static_cast<unsigned char>(c)) + ")"};

@@ -47,6 +47,9 @@ class Tokenizer {
     return position_ + offset < text_.size() ? text_[position_ + offset] : '\0';
   }
   void advance();
+  // Appends the current character to token.text: SyntaxError for a control character or
+  // a token longer than DictionaryLimits::tokenLength (`what`: "word", "string", ...).
+  void take(Token& token, const char* what);
 
   std::string text_, fileName_;
   std::size_t position_ = 0;
