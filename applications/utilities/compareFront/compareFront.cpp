@@ -57,9 +57,29 @@ void readReference(const fs::path& file, std::vector<double>& T, std::vector<dou
     if (!(s >> t >> comma >> z) || comma != ',')
       throw InputError(SourceLocation{file.string(), lineNumber, 1}, "",
                        "expected 'T,Z', found '" + line + "'");
+    // Errors are relative to Z: a Z of 0 would make them infinite.
+    if (!std::isfinite(t) || !(z > 0) || !std::isfinite(z))
+      throw InputError(SourceLocation{file.string(), lineNumber, 1}, "",
+                       "expected a finite T and a Z > 0, found '" + line + "'");
     T.push_back(t);
     Z.push_back(z);
   }
+  if (T.empty()) throw InputError("no T,Z points in the reference " + file.string());
+}
+
+// The -length value: a positive finite number, all of it.
+double readLength(const std::string& text) {
+  std::size_t used = 0;
+  double a = 0;
+  try {
+    a = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(a) || !(a > 0))
+    throw InputError("-length must be a positive number of metres (the column width), found '" +
+                     text + "'");
+  return a;
 }
 
 }  // namespace
@@ -74,13 +94,18 @@ int main(int argc, char** argv) {
     args.parse(argc, argv);
     const fs::path caseDir = args.caseDir();
     if (!args.has("length")) throw InputError("-length a is required (the column width in m)");
-    const double a = std::stod(args.option("length"));
-    if (!(a > 0)) throw InputError("-length must be positive");
+    const double a = readLength(args.option("length"));
     const std::string function = args.has("function") ? args.option("function") : "front";
     const fs::path reference = args.has("reference") ? fs::path(args.option("reference"))
                                                      : caseDir / "martinMoyce1952_front.csv";
-    const double g = readGravity(Dictionary::fromFile(caseDir / "constant" / "g")).norm();
+    const fs::path gravityFile = caseDir / "constant" / "g";
+    const double g = readGravity(Dictionary::fromFile(gravityFile)).norm();
     const double timeScale = std::sqrt(2 * g / a);
+    if (!(g > 0) || !std::isfinite(timeScale) || !(timeScale > 0))
+      throw InputError(SourceLocation{gravityFile.string()}, "value",
+                       "compareFront needs gravity: T = t sqrt(2 g / a) is " +
+                           std::to_string(timeScale) + " t with |g| = " + std::to_string(g) +
+                           " m/s^2");
 
     std::vector<double> simT, simZ, refT, refZ;
     for (const auto& [t, x] : readFront(caseDir, function)) {
@@ -89,6 +114,17 @@ int main(int argc, char** argv) {
     }
     readReference(reference, refT, refZ);
     const FrontComparison c = compareFront(simT, simZ, refT, refZ);
+    // A run that stopped early (or one of another scale) overlaps no measured point; a
+    // comparison of none is not a score.
+    if (c.points == 0 || !std::isfinite(c.rawError) || !std::isfinite(c.delayedError))
+      throw InputError(
+          "no measured point of " + reference.string() +
+          " with T in [0.8, 3.3] falls within the simulated front, which covers T in [" +
+          std::to_string(simT.front()) + ", " + std::to_string(simT.back()) + "] (t in [" +
+          std::to_string(simT.front() / timeScale) + ", " +
+          std::to_string(simT.back() / timeScale) + "] s, postProcessing/" + function +
+          "/*/front.dat) with a = " + std::to_string(a) +
+          " m: run the case to t >= " + std::to_string(3.3 / timeScale) + " s, or check -length");
 
     DataFile table(caseDir / "postProcessing" / function / "comparison.dat",
                    {"T", "Z_reference", "Z_simulated", "Z_simulated_delayed"},
