@@ -16,6 +16,17 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra)
+
+# A sanitizer build for the fuzzer (tests/fuzz/README.md), e.g. -DPFEM_SANITIZE=address,undefined.
+# Undefined behaviour stops the program, so that the fuzzer sees it as a crash.
+set(PFEM_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), e.g. address,undefined")
+if(PFEM_SANITIZE)
+  add_compile_options(-fsanitize=${PFEM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # g++ 12 with -fsanitize=address warns falsely inside libstdc++'s <regex> (std::function
+  # "may be used uninitialized").
+  add_compile_options(-Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=${PFEM_SANITIZE})
+endif()
 # g++ 12 at -O3 reports false -Wrestrict warnings inside libstdc++'s std::string
 # (GCC bug 105329); they point at no code of ours.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -23,3 +23,5 @@ foreach(script ${scriptTests})
   set_tests_properties(script.${name} PROPERTIES LABELS script ENVIRONMENT
     "PFEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PFEM_BIN_DIR=${PROJECT_BINARY_DIR}/bin;PFEM_BUILD_DIR=${PROJECT_BINARY_DIR}")
 endforeach()
+# A short fixed-seed run of the dictionary fuzzer.
+add_subdirectory(fuzz)
