@@ -192,8 +192,13 @@ class Mutator {
  public:
   Mutator(const std::vector<SeedFile>& seeds, std::mt19937_64& random)
       : seeds_(seeds), random_(random) {
-    for (const SeedFile& seed : seeds)
+    for (const SeedFile& seed : seeds) {
       for (const std::string& word : wordsOf(seed.text)) words_.push_back(word);
+      std::istringstream lines(seed.text);
+      for (std::string line; std::getline(lines, line);)
+        if (const auto value = valueOf(line); value.second > value.first)
+          values_.push_back(line.substr(value.first, value.second - value.first));
+    }
   }
 
   std::string mutate(std::string text) {
@@ -246,6 +251,18 @@ class Mutator {
     return {0, 0};
   }
 
+  // [begin, end) of the value of a one-line `key value;` entry, or an empty range.
+  static std::pair<std::size_t, std::size_t> valueOf(const std::string& line) {
+    const std::size_t key = line.find_first_not_of(" \t");
+    if (key == std::string::npos || !std::isalpha(static_cast<unsigned char>(line[key])))
+      return {0, 0};
+    const std::size_t space = line.find_first_of(" \t", key);
+    const std::size_t end = line.find(';', key);
+    if (space == std::string::npos || end == std::string::npos || end < space) return {0, 0};
+    const std::size_t begin = line.find_first_not_of(" \t", space);
+    return begin < end ? std::pair{begin, end} : std::pair<std::size_t, std::size_t>{0, 0};
+  }
+
   // A line (with its newline) of `text`, from a random position.
   std::string lineOf(const std::string& text) {
     if (text.empty()) return "";
@@ -258,7 +275,7 @@ class Mutator {
   }
 
   void mutateOnce(std::string& text) {
-    switch (pick(12)) {
+    switch (pick(14)) {
       case 0:  // a byte changed to any byte
         if (!text.empty()) text[pick(text.size())] = static_cast<char>(pick(256));
         break;
@@ -303,6 +320,21 @@ class Mutator {
       case 9:  // the rest cut off
         text.resize(position(text));
         break;
+      case 12: {  // the value of an entry replaced by the value of another: wrong types
+        if (text.empty() || values_.empty()) break;
+        const std::size_t at = pick(text.size());
+        std::size_t begin = text.rfind('\n', at);
+        begin = begin == std::string::npos ? 0 : begin + 1;
+        const std::size_t end = std::min(text.find('\n', at), text.size());
+        const auto value = valueOf(text.substr(begin, end - begin));
+        if (value.second > value.first)
+          text.replace(begin + value.first, value.second - value.first, oneOf(values_));
+        break;
+      }
+      case 13:  // a macro naming a word of the corpus
+        if (!words_.empty())
+          text.insert(position(text), (pick(2) ? " $" : " $../") + oneOf(words_));
+        break;
       case 10: {  // a line duplicated: later keys replace and merge
         const std::string line = lineOf(text);
         text.insert(position(text), line);
@@ -320,6 +352,7 @@ class Mutator {
   const std::vector<SeedFile>& seeds_;
   std::mt19937_64& random_;
   std::vector<std::string> words_;
+  std::vector<std::string> values_;  // of the corpus' one-line entries
 };
 
 // ---- the readers -------------------------------------------------------------------------

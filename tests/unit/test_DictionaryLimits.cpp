@@ -177,6 +177,9 @@ TEST(DictionaryLimits, RegexKeyMatchesLongKeysWithoutRecursion) {
   EXPECT_FALSE(dict.found(std::string(DictionaryLimits::keyLength, 'x')));
   // Longer than any key can be: no match, and no work.
   EXPECT_FALSE(dict.found(std::string(100'000, 'a')));
+  // A macro is a lookup too.
+  const Dictionary withMacro = Dictionary::fromString("\"(a|b|c)*\" 1;\nx $" + longest + ";");
+  EXPECT_EQ(withMacro.get<int>("x"), 1);
 }
 
 TEST(DictionaryLimits, HundredThousandCharacterQuotedKeyIsRefused) {
