@@ -53,6 +53,70 @@ std::shared_ptr<const CompiledPattern> compilePattern(const std::string& pattern
   return std::make_shared<const CompiledPattern>(CompiledPattern{std::regex(pattern, flags)});
 }
 
+// An upper bound, up to a constant factor, of the automaton's size for `pattern`: one per
+// character, and a counted repetition {n,m} copies what it repeats max(n, m) times, so
+// that "(a*){1000}" is large although short.
+double automatonSize(const std::string& pattern) {
+  struct Group {
+    double size = 0, last = 0;  // the whole group; its last atom (what a quantifier repeats)
+  };
+  std::vector<Group> groups(1);
+  const std::size_t n = pattern.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = pattern[i];
+    if (c == '(') {
+      groups.emplace_back();
+      continue;
+    }
+    if (c == ')' && groups.size() > 1) {
+      const double inner = groups.back().size + 2;
+      groups.pop_back();
+      groups.back().size += inner;
+      groups.back().last = inner;
+      continue;
+    }
+    Group& group = groups.back();
+    if (c == '*' || c == '+' || c == '?' || c == '|') {
+      group.size += 2;
+      continue;
+    }
+    if (c == '{') {
+      double count = 0, number = 0;
+      std::size_t j = i + 1;
+      while (j < n && (std::isdigit(static_cast<unsigned char>(pattern[j])) || pattern[j] == ',')) {
+        if (pattern[j] == ',') {
+          count = std::max(count, number);
+          number = 0;
+        } else {
+          number = number * 10 + (pattern[j] - '0');
+        }
+        ++j;
+      }
+      if (j < n && pattern[j] == '}' && j > i + 1) {
+        count = std::max(count, number);
+        group.size += group.last * count;
+        group.last *= count + 1;
+        i = j;
+        continue;
+      }
+    }
+    if (c == '\\') {
+      ++i;
+    } else if (c == '[') {  // a bracket expression is one state
+      std::size_t j = i + 1;
+      if (j < n && pattern[j] == '^') ++j;
+      if (j < n && pattern[j] == ']') ++j;
+      while (j < n && pattern[j] != ']') j += pattern[j] == '\\' ? 2 : 1;
+      i = j;
+    }
+    group.size += 1;
+    group.last = 1;
+  }
+  double total = 0;
+  for (const Group& group : groups) total += group.size;
+  return total;
+}
+
 // A key longer than any key may be (DictionaryLimits::keyLength) matches no pattern.
 bool patternMatches(const CompiledPattern& pattern, const std::string& key) {
   return key.size() <= DictionaryLimits::keyLength && std::regex_match(key, pattern.regex);
@@ -527,6 +591,13 @@ class DictionaryParser {
     errorKeyPath_ = entry.keyPath_;
     charge(1, key.where, "this entry");
     if (entry.regexKey_) {
+      if (const double size = automatonSize(key.text); size > DictionaryLimits::patternSize)
+        fail(key.where, "the pattern \"" + key.text +
+                            "\" is too complex: its counted repetitions "
+                            "({n}) make it about " +
+                            std::to_string(static_cast<long long>(std::min(size, 1e18))) +
+                            " states, the reader's limit is " +
+                            std::to_string(static_cast<int>(DictionaryLimits::patternSize)));
       try {
         entry.pattern_ = compilePattern(key.text);
       } catch (const std::regex_error& error) {

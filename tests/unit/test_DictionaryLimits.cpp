@@ -191,6 +191,23 @@ TEST(DictionaryLimits, HundredThousandCharacterQuotedKeyIsRefused) {
   EXPECT_THAT(patternError.what(), HasSubstr("keys may have at most"));
 }
 
+TEST(DictionaryLimits, PatternsThatCountedRepetitionsMakeHugeAreRefused) {
+  // Short, but each {n} copies what it repeats: matching would cost the copies times the
+  // key's length, at every lookup.
+  for (const char* pattern : {"(a*){1000}", "((a|b){40}){40}", "a{99999999999999999999}"}) {
+    const InputError error = parseError("x 1;\n\"" + std::string(pattern) + "\" 1;");
+    EXPECT_EQ(error.where().line, 2) << error.what();
+    EXPECT_THAT(error.what(), HasSubstr("is too complex")) << pattern;
+  }
+  // What keys need is far from the limit.
+  const Dictionary dict =
+      Dictionary::fromString("\"inlet_[0-9]{1,3}\" 1;\n\"(water|mud|sand)(_[a-z]+)?\" 2;\n\"" +
+                             repeat("(a|b)", 50) + "\" 3;");
+  EXPECT_EQ(dict.get<int>("inlet_12"), 1);
+  EXPECT_EQ(dict.get<int>("mud_wet"), 2);
+  EXPECT_EQ(dict.get<int>(repeat("ab", 25)), 3);
+}
+
 TEST(DictionaryLimits, BackReferencesInPatternKeysAreRefused) {
   const InputError error = parseError("\"(a)\\1\" 1;");
   EXPECT_THAT(error.what(), HasSubstr("invalid regular expression"));
