@@ -56,7 +56,7 @@ std::shared_ptr<const CompiledPattern> compilePattern(const std::string& pattern
 // An upper bound, up to a constant factor, of the automaton's size for `pattern`: one per
 // character, and a counted repetition {n,m} copies what it repeats max(n, m) times, so
 // that "(a*){1000}" is large although short.
-double automatonSize(const std::string& pattern) {
+double automatonStates(const std::string& pattern) {
   struct Group {
     double size = 0, last = 0;  // the whole group; its last atom (what a quantifier repeats)
   };
@@ -591,13 +591,13 @@ class DictionaryParser {
     errorKeyPath_ = entry.keyPath_;
     charge(1, key.where, "this entry");
     if (entry.regexKey_) {
-      if (const double size = automatonSize(key.text); size > DictionaryLimits::patternSize)
+      if (const double size = automatonStates(key.text); size > DictionaryLimits::patternStates)
         fail(key.where, "the pattern \"" + key.text +
                             "\" is too complex: its counted repetitions "
                             "({n}) make it about " +
                             std::to_string(static_cast<long long>(std::min(size, 1e18))) +
                             " states, the reader's limit is " +
-                            std::to_string(static_cast<int>(DictionaryLimits::patternSize)));
+                            std::to_string(static_cast<int>(DictionaryLimits::patternStates)));
       try {
         entry.pattern_ = compilePattern(key.text);
       } catch (const std::regex_error& error) {

@@ -50,10 +50,10 @@ struct DictionaryLimits {
   static constexpr std::size_t tokenLength = 4096;  // a word, string, number or macro name
   static constexpr std::size_t keyLength = 256;     // a key, a pattern key, a macro's key
   static constexpr int patternKeysPerDictionary = 64;
-  // The size of a pattern's automaton (about one state per character; a counted
+  // States of a pattern key's automaton (about one per character; a counted
   // repetition {n} copies what it repeats n times): matching a key costs its length times
   // this.
-  static constexpr double patternSize = 512;
+  static constexpr double patternStates = 512;
   // Values (each number, word, string and list counts one) and entries, after macros and
   // uniform lists N{value} are expanded: about 200 MB at most.
   static constexpr std::size_t valueItems = 1'000'000;
