@@ -36,6 +36,7 @@ bool hasRegexMetacharacters(const std::string& key) {
 
 struct CompiledPattern {
   std::regex regex;
+  double states = 0;  // automatonStates(): what matching costs per character of a key
 };
 
 namespace {
@@ -44,13 +45,14 @@ namespace {
 // backtracks exponentially on patterns such as "(a|a)*b"; its breadth-first matcher,
 // chosen by the __polynomial flag, takes time (key length) x (pattern size) and stack in
 // the pattern size only. It refuses back-references (\1), which no key needs.
-std::shared_ptr<const CompiledPattern> compilePattern(const std::string& pattern) {
+std::shared_ptr<const CompiledPattern> compilePattern(const std::string& pattern, double states) {
 #ifdef __GLIBCXX__
   constexpr auto flags = std::regex::ECMAScript | std::regex_constants::__polynomial;
 #else
   constexpr auto flags = std::regex::ECMAScript;
 #endif
-  return std::make_shared<const CompiledPattern>(CompiledPattern{std::regex(pattern, flags)});
+  return std::make_shared<const CompiledPattern>(
+      CompiledPattern{std::regex(pattern, flags), states});
 }
 
 // An upper bound, up to a constant factor, of the automaton's size for `pattern`: one per
@@ -454,6 +456,7 @@ class DictionaryParser {
   int includeDepth_ = 0;                             // #include files open
   std::size_t valueItems_ = 0;                       // values and entries made so far
   std::uintmax_t bytesRead_ = 0;                     // the file and its includes
+  double patternWork_ = 0;                           // see findForMacro
 
   // One more level of nesting at `where` (a '{' or '('); the caller calls leave().
   void enter(const SourceLocation& where) {
@@ -591,15 +594,16 @@ class DictionaryParser {
     errorKeyPath_ = entry.keyPath_;
     charge(1, key.where, "this entry");
     if (entry.regexKey_) {
-      if (const double size = automatonStates(key.text); size > DictionaryLimits::patternStates)
+      const double states = automatonStates(key.text);
+      if (states > DictionaryLimits::patternStates)
         fail(key.where, "the pattern \"" + key.text +
                             "\" is too complex: its counted repetitions "
                             "({n}) make it about " +
-                            std::to_string(static_cast<long long>(std::min(size, 1e18))) +
+                            std::to_string(static_cast<long long>(std::min(states, 1e18))) +
                             " states, the reader's limit is " +
                             std::to_string(static_cast<int>(DictionaryLimits::patternStates)));
       try {
-        entry.pattern_ = compilePattern(key.text);
+        entry.pattern_ = compilePattern(key.text, states);
       } catch (const std::regex_error& error) {
         fail(key.where, "invalid regular expression \"" + key.text + "\" as a key: " +
                             (error.code() == std::regex_constants::error_backref
@@ -866,7 +870,7 @@ class DictionaryParser {
                               std::to_string(DictionaryLimits::keyLength));
     const Entry* found = nullptr;
     for (std::size_t i = scope + 1; i-- > 0;) {
-      found = scopes_[i]->findEntry(parts[part]);
+      found = findForMacro(*scopes_[i], parts[part], macro);
       if (found || !searchParents) break;
     }
     if (!found) {
@@ -886,13 +890,29 @@ class DictionaryParser {
       if (parts[part].empty() || parts[part] == ".") continue;
       if (!found->isDict())
         undefinedMacro(macro, "'" + found->keyPath_ + "' is not a sub-dictionary", "", {});
-      const Entry* child = found->dict_->findEntry(parts[part]);
+      const Entry* child = findForMacro(*found->dict_, parts[part], macro);
       if (!child)
         undefinedMacro(macro, "no key '" + parts[part] + "' in '" + found->keyPath_ + "'",
                        parts[part], found->dict_->keys());
       found = child;
     }
     return *found;
+  }
+
+  // dict.findEntry(key), counting what matching `key` against the patterns costs: many
+  // long macro names against large patterns would take minutes.
+  const Entry* findForMacro(const Dictionary& dict, const std::string& key, const Token& macro) {
+    if (const auto exact = dict.exactKeyIndex_.find(key); exact != dict.exactKeyIndex_.end())
+      return &dict.entries_[exact->second];
+    for (const std::size_t position : dict.patternKeyPositions_)
+      patternWork_ += dict.entries_[position].pattern_->states * static_cast<double>(key.size());
+    if (patternWork_ > DictionaryLimits::patternWork)
+      fail(macro.where, "the macros so far have matched " +
+                            std::to_string(static_cast<long long>(patternWork_)) +
+                            " pattern states x key characters, the reader's limit is " +
+                            std::to_string(static_cast<long long>(DictionaryLimits::patternWork)) +
+                            " (fewer or shorter macros, or simpler pattern keys)");
+    return dict.findEntry(key);
   }
 
   [[noreturn]] void undefinedMacro(const Token& macro, const std::string& reason,

@@ -54,6 +54,9 @@ struct DictionaryLimits {
   // repetition {n} copies what it repeats n times): matching a key costs its length times
   // this.
   static constexpr double patternStates = 512;
+  // What the macros of one file may spend matching their names against pattern keys, in
+  // states x characters (about 2 s).
+  static constexpr double patternWork = 1e8;
   // Values (each number, word, string and list counts one) and entries, after macros and
   // uniform lists N{value} are expanded: about 200 MB at most.
   static constexpr std::size_t valueItems = 1'000'000;

@@ -208,6 +208,22 @@ TEST(DictionaryLimits, PatternsThatCountedRepetitionsMakeHugeAreRefused) {
   EXPECT_EQ(dict.get<int>(repeat("ab", 25)), 3);
 }
 
+TEST(DictionaryLimits, ManyLongMacrosMatchedAgainstLargePatternsAreRefused) {
+  // Each macro is tried against the sub-dictionary's pattern (~500 states) before the
+  // top level's key: it is counted as 250 characters x 500 states, and 800 of them pass
+  // the limit. (The pattern fails at the first character, so that the test is quick.)
+  const std::string name(250, 'a');
+  std::string text = name + " 1;\nsub\n{\n\"b(a*){100}\" 2;\n";
+  for (int i = 0; i < 1000; ++i) text += "k" + std::to_string(i) + " $" + name + ";\n";
+  const InputError error = parseError(text + "}");
+  EXPECT_GT(error.where().line, 700);
+  EXPECT_LT(error.where().line, 900);
+  EXPECT_THAT(error.what(), HasSubstr("pattern states x key characters, the reader's limit"));
+  // A few macros against a few patterns are nowhere near it.
+  const Dictionary dict = Dictionary::fromString("\"(water|mud).*\" 2;\na $waterRho;\nb $mud;");
+  EXPECT_EQ(dict.get<int>("b"), 2);
+}
+
 TEST(DictionaryLimits, BackReferencesInPatternKeysAreRefused) {
   const InputError error = parseError("\"(a)\\1\" 1;");
   EXPECT_THAT(error.what(), HasSubstr("invalid regular expression"));
