@@ -1,6 +1,6 @@
 #pragma once
-// Bodies: regions of one material filled with particles at spacing h (DESIGN.md
-// section 2, system/blockPfemMeshDict).
+// Bodies: regions of one material filled with particles at spacing h (doc/theory.md,
+// "Initial state"; system/blockPfemMeshDict).
 #include <array>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Walls: named polylines of fixed nodes, one patch each (DESIGN.md section 2,
+// Walls: named polylines of fixed nodes, one patch each (doc/theory.md, "Initial state",
 // system/blockPfemMeshDict). The fluid never passes them; the solver applies the patch's
 // boundary condition on their nodes.
 #include <array>

@@ -1,4 +1,4 @@
-// The only translation unit that sees CGAL (DESIGN.md section 8): it costs ~12 s to
+// The only translation unit that sees CGAL (doc/theory.md, "Cost of a step"): it is slow to
 // compile, so nothing else in the project includes a CGAL header.
 #include "mesh/AlphaShapeMesher.hpp"
 
@@ -56,8 +56,8 @@ MeshingStatistics AlphaShapeMesher::mesh(Nodes& nodes, std::vector<Triangle>& tr
   for (std::size_t i = 0; i < n; ++i)
     input.emplace_back(Point(nodes.x[i].x(), nodes.x[i].y()), int(i));
 
-  // Range insertion sorts the points along a space-filling curve first (DESIGN.md
-  // section 7), which makes each point location walk short. Of two identical points only
+  // Range insertion sorts the points along a space-filling curve first (doc/theory.md,
+  // "Cost of a step"), which makes each point location walk short. Of two identical points only
   // one is inserted; the other ends in no triangle and is flagged isolated.
   delaunay_->delaunay.clear();
   delaunay_->delaunay.insert(input.begin(), input.end());
@@ -135,13 +135,13 @@ MeshingStatistics AlphaShapeMesher::extract(Nodes& nodes, std::vector<Triangle>&
   // The alpha shape, with one alpha per triangle: h differs from node to node (each body
   // and wall has its own spacing), so CGAL's Alpha_shape_2 with a single alpha does not
   // fit; the circumradius test on the Delaunay faces is the same classification
-  // (DESIGN.md sections 5 and 7).
+  // (doc/theory.md, "Mesh: the alpha shape").
   const double alphaSquared = alpha_ * alpha_;
   for (auto face = delaunay.finite_faces_begin(); face != delaunay.finite_faces_end(); ++face) {
     const int i0 = face->vertex(0)->info();
     const int i1 = face->vertex(1)->info();
     const int i2 = face->vertex(2)->info();
-    // A triangle of wall nodes only would glue the walls together (DESIGN.md section 5).
+    // A triangle of wall nodes only would glue the walls together.
     if (nodes.isWall(i0) && nodes.isWall(i1) && nodes.isWall(i2)) continue;
     const Vector& a = nodes.x[i0];
     const Vector& b = nodes.x[i1];

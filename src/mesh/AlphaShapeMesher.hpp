@@ -1,5 +1,5 @@
 #pragma once
-// The PFEM mesh (DESIGN.md section 5, step 1): CGAL Delaunay triangulation of all nodes
+// The PFEM mesh (doc/theory.md, "Mesh: the alpha shape"): CGAL Delaunay triangulation of all nodes
 // (particles and wall nodes), filtered by the alpha-shape test. The only CGAL user; no
 // CGAL type appears in this header.
 #include <memory>
@@ -19,7 +19,7 @@ struct MeshingStatistics {
 class AlphaShapeMesher {
  public:
   // alpha: a triangle is kept when its circumradius < alpha * h, h the mean spacing of
-  // its three nodes (DESIGN: alpha ~ 1.2-1.4). up: the direction against gravity (unit, or
+  // its three nodes (alpha ~ 1.2-1.4). up: the direction against gravity (unit, or
   // zero without gravity), for the free surface at walls (dropWallCornerTriangles).
   explicit AlphaShapeMesher(double alpha, const Vector& up = Vector::Zero());
   ~AlphaShapeMesher();

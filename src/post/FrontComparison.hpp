@@ -1,6 +1,6 @@
 #pragma once
-// Scoring a simulated surge front against Martin & Moyce (1952), as DESIGN's data notes
-// prescribe: in dimensionless form Z = x / a, T = t sqrt(2 g / a) (n^2 = 2), the relative
+// Scoring a simulated surge front against Martin & Moyce (1952) (doc/theory.md,
+// "References"): in dimensionless form Z = x / a, T = t sqrt(2 g / a) (n^2 = 2), the relative
 // RMS error of Z over the experimental points with T in [Tmin, Tmax], after the best single
 // delay dT in [0, dTmax] of the simulated curve. The experiment's gate takes time to open,
 // so an accurate simulation runs ahead by a nearly constant dT; the delay is reported.

@@ -1,5 +1,5 @@
 #pragma once
-// Moving the particles at the end of a step (DESIGN.md section 5, step 3):
+// Moving the particles at the end of a step (doc/theory.md, "Particle motion"):
 // x^{n+1} = x^n + dt u^{n+1}. No particle ends a step inside or behind a wall: a
 // particle whose path crosses a wall segment is stopped on the fluid side (the side it
 // came from) and loses its velocity into the wall; one that ends closer than

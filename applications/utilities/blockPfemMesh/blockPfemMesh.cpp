@@ -1,7 +1,7 @@
 // blockPfemMesh: turns system/blockPfemMeshDict (walls and bodies) into the case's
 // initial state 0/: wall nodes, particles (a layer on each body's free sides, a lattice
 // inside), and their alpha-shape mesh
-// (DESIGN.md sections 2, 3 and 5). Everything is read and checked before anything is
+// (doc/theory.md, "Initial state"). Everything is read and checked before anything is
 // written, so bad input never touches an existing 0/.
 #include <cmath>
 #include <cstdio>
