@@ -7,9 +7,9 @@
 namespace pfem {
 
 struct SourceLocation {
-  std::string file;  // empty when not from a file
-  int line = 0;      // 1-based; 0 when unknown
-  int column = 0;    // 1-based; 0 when unknown
+  std::string file;         // empty when not from a file
+  int line = 0;             // 1-based; 0 when unknown
+  int column = 0;           // 1-based; 0 when unknown
   std::string str() const;  // "file:line:col" (parts that are unknown are left out)
 };
 

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "io/NameTable.hpp"
+
 namespace pfem {
 
 namespace {
@@ -20,12 +22,6 @@ std::string number(double value) {
   std::ostringstream s;
   s << value;
   return s.str();
-}
-
-std::string joined(const std::vector<std::string>& words) {
-  std::string s;
-  for (const std::string& w : words) s += (s.empty() ? "" : " ") + w;
-  return s;
 }
 
 // Sizes blockPfemMesh refuses before allocating anything: a case the machine could not run
@@ -71,10 +67,10 @@ Wall readWall(const Dictionary& dict, const std::string& name,
   wall.name = name;
   wall.where = dict.where();
   wall.keyPath = dict.keyPath();
-  const std::string type = dict.get<std::string>("type");
-  if (type != patchTypeName(PatchType::wall))
-    dict.error("type", "unknown wall type '" + type + "'; the known types are (wall)");
-  wall.condition.type = PatchType::wall;
+  // Walls are one kind in blockPfemMeshDict; how the flow meets each (noSlip, slip, ...) is
+  // constant/wallConditions'.
+  static const NameTable<PatchType> wallTypes("wall type", {{"wall", PatchType::wall}});
+  wall.condition.type = wallTypes.select(dict, "type");
   wall.points = dict.get<std::vector<Vector>>("points");
   wall.closed = dict.getOrDefault<bool>("closed", false);
   wall.spacing = spacingOf(dict, defaultSpacing, "wall '" + name + "'");
@@ -106,23 +102,20 @@ Body readBody(const Dictionary& dict, const std::string& name,
   body.name = name;
   body.where = dict.where();
   body.keyPath = dict.keyPath();
-  const std::string shape = dict.get<std::string>("shape");
-  if (shape == "box") {
-    body.shape = BodyShape::box;
+  static const NameTable<BodyShape> shapes(
+      "shape", {{"box", BodyShape::box}, {"polygon", BodyShape::polygon}});
+  body.shape = shapes.select(dict, "shape");
+  if (body.shape == BodyShape::box)
     dict.checkKeys({"material", "shape", "min", "max", "U", "spacing"});
-  } else if (shape == "polygon") {
-    body.shape = BodyShape::polygon;
+  else
     dict.checkKeys({"material", "shape", "points", "U", "spacing"});
-  } else {
-    dict.error("shape", "unknown shape '" + shape + "'; the known shapes are (box polygon)");
-  }
 
   body.material = dict.get<std::string>("material");
   const auto known = std::find(materialNames.begin(), materialNames.end(), body.material);
   if (known == materialNames.end())
     dict.error("material", "unknown material '" + body.material +
                                "'; the phases in constant/transportProperties are (" +
-                               joined(materialNames) + ")");
+                               joined(materialNames, " ") + ")");
   body.materialIndex = int(known - materialNames.begin());
   body.velocity = dict.getOrDefault<Vector>("U", Vector::Zero());
   body.spacing = spacingOf(dict, defaultSpacing, "body '" + name + "'");
@@ -177,7 +170,7 @@ void checkTopLevelKeys(const Dictionary& dict) {
     const std::string near = nearestKey(key, known);
     if (dict.isDict(key) || !near.empty())
       dict.error(key, "unknown key '" + key + "'" +
-                          (near.empty() ? "; valid keys are: " + joined(known)
+                          (near.empty() ? "; valid keys are: " + joined(known, " ")
                                         : "; did you mean '" + near + "'?") +
                           " (other top-level values are taken as variables for $name)");
   }

@@ -1,8 +1,9 @@
 #include "io/AtomicFile.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace pfem {
 

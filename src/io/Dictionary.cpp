@@ -156,12 +156,6 @@ std::string describe(const ValueItem& item) {
   return std::string(kindNames[static_cast<int>(item.kind)]) + " '" + text + "'";
 }
 
-std::string joinWords(const std::vector<std::string>& words) {
-  std::string text;
-  for (std::size_t i = 0; i < words.size(); ++i) text.append(i ? ", " : "").append(words[i]);
-  return text;
-}
-
 // "kg m^-1 s^-1" for [1 -1 -1 0 0 0 0], so that a mismatch reads as units too.
 std::string unitsText(const Dimensions& dimensions) {
   static const char* const units[] = {"kg", "m", "s", "K", "mol", "A", "cd"};
@@ -313,6 +307,12 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 }
 
 }  // namespace
+
+std::string joined(const std::vector<std::string>& words, const std::string& separator) {
+  std::string text;
+  for (std::size_t i = 0; i < words.size(); ++i) text.append(i ? separator : "").append(words[i]);
+  return text;
+}
 
 std::string nearestKey(const std::string& key, const std::vector<std::string>& candidates) {
   // Close enough: a third of the key's letters wrong, at least one, at most three.
@@ -1190,14 +1190,14 @@ void Dictionary::checkKeys(const std::vector<std::string>& allowed) const {
       });
       if (!matchesSome)
         entry.error("the pattern \"" + entry.key_ +
-                    "\" matches none of the valid keys: " + joinWords(allowed));
+                    "\" matches none of the valid keys: " + joined(allowed));
       continue;
     }
     if (std::find(allowed.begin(), allowed.end(), entry.key_) != allowed.end()) continue;
     const std::string near = nearestKey(entry.key_, allowed);
-    entry.error("unknown key '" + entry.key_ + "'" +
-                (near.empty() ? "; valid keys are: " + joinWords(allowed)
-                              : "; did you mean '" + near + "'?"));
+    entry.error(
+        "unknown key '" + entry.key_ + "'" +
+        (near.empty() ? "; valid keys are: " + joined(allowed) : "; did you mean '" + near + "'?"));
   }
 }
 

@@ -166,4 +166,7 @@ class Dictionary {
 // The valid key closest to `key` by edit distance, or "" if none is reasonably close.
 std::string nearestKey(const std::string& key, const std::vector<std::string>& candidates);
 
+// The words separated by `separator`: "a, b, c" (for messages that list names).
+std::string joined(const std::vector<std::string>& words, const std::string& separator = ", ");
+
 }  // namespace pfem

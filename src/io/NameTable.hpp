@@ -13,14 +13,6 @@
 
 namespace pfem {
 
-// The words separated by `separator`: "a, b, c".
-inline std::string joined(const std::vector<std::string>& words,
-                          const std::string& separator = ", ") {
-  std::string text;
-  for (std::size_t i = 0; i < words.size(); ++i) text.append(i ? separator : "").append(words[i]);
-  return text;
-}
-
 template <class Value>
 class NameTable {
  public:

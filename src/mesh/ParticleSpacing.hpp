@@ -13,7 +13,7 @@
 namespace pfem {
 
 struct SpacingReport {
-  std::size_t merged = 0;         // particle pairs merged into one
+  std::size_t merged = 0;          // particle pairs merged into one
   std::size_t removedAtWalls = 0;  // particles removed next to a wall node
 };
 

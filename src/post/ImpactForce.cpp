@@ -103,12 +103,6 @@ std::vector<double> elementViscosities(const CaseState& state,
 
 namespace {
 
-std::string names(const std::vector<std::string>& list) {
-  std::string text;
-  for (const std::string& n : list) text += (text.empty() ? "" : " ") + n;
-  return text;
-}
-
 std::string vectorText(const Vector& v) {
   char text[64];
   std::snprintf(text, sizeof text, "(%.6g %.6g)", v.x(), v.y());
@@ -132,7 +126,7 @@ ImpactForce::ImpactForce(const std::string& name, const Dictionary& dict,
       const std::string near = nearestKey(patch, context.patchNames);
       dict.error("patches", "no patch '" + patch + "'" +
                                 (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                                "; the case's patches are: " + names(context.patchNames));
+                                "; the case's patches are: " + joined(context.patchNames, " "));
     }
     patches_.push_back(int(found - context.patchNames.begin()));
   }
@@ -199,7 +193,7 @@ void ImpactForce::open(const CaseState& state, const WallForce& first) {
   normal_ = normal;
   std::vector<std::string> columns{"time", "Fx", "Fy", "Fn", "Ft"};
   if (width_) columns.insert(columns.end(), {"FxWidth", "FyWidth"});
-  std::vector<std::string> comments{"Force of the flow on the walls (" + names(patchNames_) +
+  std::vector<std::string> comments{"Force of the flow on the walls (" + joined(patchNames_, " ") +
                                     ") [N/m of width]: " + "Fn along the normal " +
                                     vectorText(normal) + ", Ft along " +
                                     vectorText(Vector(normal.y(), -normal.x()))};

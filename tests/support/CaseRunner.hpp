@@ -2,6 +2,7 @@
 // Test support: copy a tutorial case into a fresh temporary folder, edit its
 // dictionaries, run the built applications on it and read what they wrote.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace pfem::test {
@@ -27,8 +27,8 @@ class CaseRunner {
   // Copies tutorials/<tutorial> (without results) to a new temporary folder.
   explicit CaseRunner(const std::string& tutorial, const std::string& tag = "") {
     const fs::path source = fs::path(PFEM_SOURCE_DIR) / "tutorials" / tutorial;
-    dir_ = fs::temp_directory_path() /
-           ("pfemTest-" + tutorial + tag + "-" + std::to_string(getpid()));
+    dir_ =
+        fs::temp_directory_path() / ("pfemTest-" + tutorial + tag + "-" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     for (const char* part : {"system", "constant"})
@@ -58,8 +58,8 @@ class CaseRunner {
       for (std::size_t k = lineStart; k < at; ++k)
         if (!std::isspace((unsigned char)text[k])) startsLine = false;
       const bool startsWord = at == 0 || startsLine;
-      const bool endsWord = at + key.size() < text.size() &&
-                            std::isspace((unsigned char)text[at + key.size()]);
+      const bool endsWord =
+          at + key.size() < text.size() && std::isspace((unsigned char)text[at + key.size()]);
       if (startsWord && endsWord) break;
       at += key.size();
     }
@@ -71,8 +71,7 @@ class CaseRunner {
   RunResult run(const std::string& application, const std::string& arguments = "") const {
     const fs::path log = dir_ / ("test-log." + application);
     const std::string command = std::string(PFEM_BIN_DIR) + "/" + application + " -case " +
-                                dir_.string() + " " + arguments + " > " + log.string() +
-                                " 2>&1";
+                                dir_.string() + " " + arguments + " > " + log.string() + " 2>&1";
     const int status = std::system(command.c_str());
     RunResult r;
     r.exitStatus = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

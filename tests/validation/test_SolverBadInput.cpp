@@ -22,7 +22,8 @@ class SolverBadInput : public ::testing::Test {
   void expectRefused(const std::vector<std::string>& fragments) {
     const auto r = c_->run("pfemFoamLikeSolver");
     EXPECT_NE(r.exitStatus, 0) << r.output;
-    for (const auto& f : fragments) EXPECT_NE(r.output.find(f), std::string::npos) << f << "\n" << r.output;
+    for (const auto& f : fragments)
+      EXPECT_NE(r.output.find(f), std::string::npos) << f << "\n" << r.output;
     EXPECT_EQ(listTimeFolders(c_->dir()).size(), 1u);
     EXPECT_EQ(CaseRunner::read(c_->dir() / "0" / "pfem.vtu"), zero_);
   }
@@ -32,8 +33,9 @@ class SolverBadInput : public ::testing::Test {
 }  // namespace
 
 TEST_F(SolverBadInput, UnknownPfemSolutionEntry) {
-  CaseRunner::write(c_->dir() / "system/pfemSolution",
-                    CaseRunner::read(c_->dir() / "system/pfemSolution") + "\nremeshin { alpha 1.2; }\n");
+  CaseRunner::write(
+      c_->dir() / "system/pfemSolution",
+      CaseRunner::read(c_->dir() / "system/pfemSolution") + "\nremeshin { alpha 1.2; }\n");
   expectRefused({"pfemSolution", "remeshin", "remeshing"});
 }
 

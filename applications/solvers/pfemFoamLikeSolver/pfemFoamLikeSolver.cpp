@@ -143,9 +143,9 @@ int main(int argc, char** argv) {
     VolumeAudit audit(postProcessingFile(caseDir, "volume", startName, "volume.dat"),
                       state.nodes.materialNames, volumes);
     audit.restore(state);
-    FunctionObjectList functions(control.functions,
-                                 FunctionContext{caseDir, startName, state.nodes.materialNames,
-                                                 state.nodes.patchNames});
+    FunctionObjectList functions(
+        control.functions,
+        FunctionContext{caseDir, startName, state.nodes.materialNames, state.nodes.patchNames});
     VolumeCorrection volumeCorrection(controls.volumeCorrection, audit.initial());
     AdaptiveStep step(stepSolver, timeStep, volumeCorrection, remesher, bodyForce);
     SolverOutput output(caseDir, control.timePrecision, remesher, timeStep, audit, functions);

@@ -22,6 +22,7 @@
 #include "materials/TransportProperties.hpp"
 #include "mesh/AlphaShapeMesher.hpp"
 #include "mesh/RemeshCriterion.hpp"
+#include "mesh/RemeshingControls.hpp"
 #include "post/VolumeAudit.hpp"
 #include "solve/ParticleMotion.hpp"
 
@@ -39,17 +40,18 @@ struct Alpha {
 // change the mesh it starts from: system/pfemSolution remeshing/alpha if given, else
 // blockPfemMeshDict's alpha, else 1.3. Only that one key of pfemSolution is read here;
 // the solver checks the rest of it.
-Alpha initialAlpha(const fs::path& caseDir, const Scene& scene) {
+// Both with the solver's range (readAlpha), so that 0/ is never meshed with an alpha the
+// solver refuses.
+Alpha initialAlpha(const fs::path& caseDir, const Dictionary& meshDict) {
   Alpha alpha;
-  if (scene.alpha) alpha = {*scene.alpha, "system/blockPfemMeshDict alpha"};
+  if (meshDict.found("alpha"))
+    alpha = {readAlpha(meshDict, "alpha", alpha.value), "system/blockPfemMeshDict alpha"};
   const fs::path solution = caseDir / "system" / "pfemSolution";
   if (!fs::exists(solution)) return alpha;
   const Dictionary dict = Dictionary::fromFile(solution);
   const Dictionary* remeshing = dict.findDict("remeshing");
   if (!remeshing || !remeshing->found("alpha")) return alpha;
-  const double value = remeshing->get<double>("alpha");
-  if (!(value > 0.0)) remeshing->error("alpha", "alpha must be > 0 (typically 1.2-1.4)");
-  return {value, "system/pfemSolution remeshing/alpha"};
+  return {readAlpha(*remeshing, "alpha", alpha.value), "system/pfemSolution remeshing/alpha"};
 }
 
 // The box outside which the solver removes particles: system/pfemSolution's `domain` if
@@ -176,7 +178,7 @@ int blockPfemMesh(int argc, char** argv) {
   const Dictionary meshDict = Dictionary::fromFile(caseDir / "system" / "blockPfemMeshDict");
   const Scene scene = Scene::read(meshDict, transport.names());
   scene.checkArrangement();
-  const Alpha alpha = initialAlpha(caseDir, scene);
+  const Alpha alpha = initialAlpha(caseDir, meshDict);
   const double readSeconds = clock.seconds();
 
   const fs::path zero = caseDir / timeName(0.0);

@@ -86,10 +86,12 @@ double readLength(const std::string& text) {
 
 int main(int argc, char** argv) {
   return runApplication("compareFront", [&] {
-    Arguments args("compareFront",
-                   "Scores a surge front against Martin & Moyce-type data (Z = x/a, T = t sqrt(2g/a))");
+    Arguments args(
+        "compareFront",
+        "Scores a surge front against Martin & Moyce-type data (Z = x/a, T = t sqrt(2g/a))");
     args.addOption("length", "a", "the column width a [m] that makes x and t dimensionless");
-    args.addOption("reference", "FILE", "CSV of T,Z points (default: <case>/martinMoyce1952_front.csv)");
+    args.addOption("reference", "FILE",
+                   "CSV of T,Z points (default: <case>/martinMoyce1952_front.csv)");
     args.addOption("function", "NAME", "the frontPosition function (default: front)");
     args.parse(argc, argv);
     const fs::path caseDir = args.caseDir();
@@ -128,8 +130,8 @@ int main(int argc, char** argv) {
 
     DataFile table(caseDir / "postProcessing" / function / "comparison.dat",
                    {"T", "Z_reference", "Z_simulated", "Z_simulated_delayed"},
-                   {"Front against " + reference.filename().string() + ": T = t sqrt(2g/a), Z = x/a, a = " +
-                        std::to_string(a) + " m",
+                   {"Front against " + reference.filename().string() +
+                        ": T = t sqrt(2g/a), Z = x/a, a = " + std::to_string(a) + " m",
                     "relative RMS error over T in [0.8, 3.3]: raw " + std::to_string(c.rawError) +
                         ", after delay dT = " + std::to_string(c.delay) + ": " +
                         std::to_string(c.delayedError)});
@@ -137,9 +139,10 @@ int main(int argc, char** argv) {
       table.append({refT[k], refZ[k], interpolate(simT, simZ, refT[k]),
                     interpolate(simT, simZ, refT[k] - c.delay)});
     table.flush();
-    std::printf("front error (relative RMS of Z over %d points, T in [0.8, 3.3]): raw %.2f%%, "
-                "after delay dT = %.3f: %.2f%%\n",
-                c.points, 100 * c.rawError, c.delay, 100 * c.delayedError);
+    std::printf(
+        "front error (relative RMS of Z over %d points, T in [0.8, 3.3]): raw %.2f%%, "
+        "after delay dT = %.3f: %.2f%%\n",
+        c.points, 100 * c.rawError, c.delay, 100 * c.delayedError);
     std::printf("wrote %s\n", table.path().c_str());
     return 0;
   });
