@@ -55,16 +55,19 @@ png="$work/damBreak.png"
 # clear of an X server of an earlier run that is still shutting down (its lock file gone,
 # its socket not yet), which made the test fail once in a while when run back to back.
 # It still failed about once in twenty full ctest runs, in under 3 s (before ParaView had
-# read anything), so a failed attempt is shown and tried once more on another display; a
-# real fault of the files fails both attempts.
+# read anything: "bad X server connection"), and twice in a row while two test suites ran
+# side by side on the 2 cores, so a failed attempt is shown and tried again, up to three
+# times, on another display after a pause; a real fault of the files fails every attempt.
 render() {
   xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x1024x24" \
     "$pvpython" "$here/paraviewSmoke.py" "$caseDir" "$png" >"$work/log.paraview" 2>&1
 }
-if ! render; then
-  echo "paraviewSmoke: the first attempt failed; its output:" >&2
+for attempt in 1 2 3; do
+  render && break
+  echo "paraviewSmoke: attempt $attempt failed; its output:" >&2
   cat "$work/log.paraview" >&2
-  echo "paraviewSmoke: trying once more on another display" >&2
-  render || { cat "$work/log.paraview" >&2; fail "ParaView could not read or render the case"; }
-fi
+  ((attempt < 3)) || fail "ParaView could not read or render the case"
+  echo "paraviewSmoke: trying again on another display" >&2
+  sleep $((2 * attempt))
+done
 cat "$work/log.paraview"
