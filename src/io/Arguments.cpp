@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <boost/program_options.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <stdexcept>
@@ -135,6 +136,8 @@ std::vector<std::string> Arguments::options(const std::string& option) const {
 }
 
 int runApplication(const std::string& application, const std::function<int()>& body) {
+  // Line by line, also into a file: the log of a killed run ends where the run did.
+  std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
   try {
     return body();
   } catch (const InputError& error) {

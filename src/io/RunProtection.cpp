@@ -1,5 +1,8 @@
 #include "io/RunProtection.hpp"
 
+#include <signal.h>
+
+#include <cerrno>
 #include <cmath>
 #include <vector>
 
@@ -29,6 +32,63 @@ void protectLaterResults(const std::filesystem::path& caseDir, double startTime,
                      "; run with -overwrite to replace them, or set startFrom latestTime");
   }
   for (const fs::path& p : later) fs::remove_all(p);
+}
+
+namespace {
+
+// The pid of a leftover's name `.<name>.<purpose>-<pid>`, or -1 when it is none.
+long leftoverPid(const std::string& name, const std::string& purpose, std::string& base) {
+  const std::string tag = "." + purpose + "-";
+  const std::size_t at = name.rfind(tag);
+  if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at < 2) return -1;
+  const std::string digits = name.substr(at + tag.size());
+  if (digits.empty() || digits.size() > 10 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    return -1;
+  base = name.substr(1, at - 1);
+  return std::stol(digits);
+}
+
+bool processGone(long pid) { return ::kill(pid_t(pid), 0) == -1 && errno == ESRCH; }
+
+}  // namespace
+
+std::vector<std::string> cleanLeftoversOfKilledRuns(const std::filesystem::path& caseDir) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> done;
+  std::vector<fs::path> folders{caseDir};
+  const fs::path post = caseDir / "postProcessing";
+  if (fs::is_directory(post))
+    for (const auto& function : fs::directory_iterator(post))
+      if (function.is_directory())
+        for (const auto& start : fs::directory_iterator(function.path()))
+          if (start.is_directory()) folders.push_back(start.path());
+  for (const fs::path& folder : folders) {
+    std::vector<fs::path> entries;
+    for (const auto& entry : fs::directory_iterator(folder)) entries.push_back(entry.path());
+    for (const fs::path& entry : entries) {
+      const std::string name = entry.filename().string();
+      const std::string shown = fs::relative(entry, caseDir).string();
+      std::string base;
+      if (const long pid = leftoverPid(name, "tmp", base); pid > 0 && processGone(pid)) {
+        fs::remove_all(entry);
+        done.push_back("removed " + shown + ", a write of a killed run (pid " +
+                       std::to_string(pid) + ")");
+      } else if (const long old = leftoverPid(name, "old", base); old > 0 && processGone(old)) {
+        const fs::path target = folder / base;
+        if (fs::exists(target)) {
+          fs::remove_all(entry);
+          done.push_back("removed " + shown + ", replaced by " + base +
+                         " before its run was killed");
+        } else {
+          fs::rename(entry, target);
+          done.push_back("put " + shown + " back as " + base +
+                         ": its run was killed while replacing it");
+        }
+      }
+    }
+  }
+  return done;
 }
 
 }  // namespace pfem

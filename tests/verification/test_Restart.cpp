@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <filesystem>
 #include <thread>
 
 #include "io/CaseFiles.hpp"
@@ -111,4 +112,37 @@ TEST(Restart, KilledRunLeavesCompleteFoldersAndRestarts) {
     ASSERT_EQ(r.exitStatus, 0) << r.output;
   }
   EXPECT_LE(largestDifference(finalState(straight), finalState(killed)), 1e-12);
+}
+
+// What a killed run leaves behind (issue 12, row 12): a half-written time folder in its
+// hidden temporary, a postProcessing file's temporary, and a time folder it had moved aside
+// to replace. The next run removes the temporaries, puts the folder moved aside back where
+// its replacement never arrived, says so in its log, and then restarts from the latest
+// whole folder. The pid 2147483646 is above any pid_max, so no process has it.
+TEST(Restart, LeftoversOfAKilledRunAreCleanedUp) {
+  namespace fs = std::filesystem;
+  pfem::test::CaseRunner c("hydrostaticTank", "-leftovers");
+  c.setEntry("system/blockPfemMeshDict", "spacing", "0.02");
+  c.setEntry("system/controlDict", "endTime", "0.2");
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  ASSERT_EQ(c.run("pfemFoamLikeSolver").exitStatus, 0);
+  const fs::path dir = c.dir();
+  // The kill: 0.2 was being replaced (moved aside, its replacement not yet in place), 0.3
+  // half written, and the volume table mid-write.
+  fs::rename(dir / "0.2", dir / ".0.2.old-2147483646");
+  fs::create_directory(dir / ".0.3.tmp-2147483646");
+  pfem::test::CaseRunner::write(dir / ".0.3.tmp-2147483646" / "pfem.vtu", "<VTKFile half");
+  pfem::test::CaseRunner::write(dir / "postProcessing/volume/0/.volume.dat.tmp-2147483646", "1 2");
+  c.setEntry("system/controlDict", "endTime", "0.3");
+  const auto again = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(again.exitStatus, 0) << again.output;
+  EXPECT_NE(again.output.find("put .0.2.old-2147483646 back as 0.2"), std::string::npos)
+      << again.output;
+  EXPECT_NE(again.output.find("removed .0.3.tmp-2147483646, a write of a killed run"),
+            std::string::npos)
+      << again.output;
+  EXPECT_NE(again.output.find("start 0.2"), std::string::npos) << again.output;
+  EXPECT_FALSE(fs::exists(dir / ".0.3.tmp-2147483646"));
+  EXPECT_FALSE(fs::exists(dir / "postProcessing/volume/0/.volume.dat.tmp-2147483646"));
+  EXPECT_TRUE(fs::exists(dir / "0.3" / "pfem.vtu"));
 }

@@ -120,6 +120,9 @@ int main(int argc, char** argv) {
     const TransportProperties transport = TransportProperties::read(
         Dictionary::fromFile(caseDir / "constant" / "transportProperties"));
     const BodyForce bodyForce = BodyForce::read(Dictionary::fromFile(caseDir / "constant" / "g"));
+    // A killed run's leftovers go first, so that the start folder is chosen among whole ones.
+    for (const std::string& line : cleanLeftoversOfKilledRuns(caseDir))
+      std::printf("pfemFoamLikeSolver: %s\n", line.c_str());
     const fs::path startFolder = startTimeFolder(caseDir, control);
     CaseState state = readTimeFolder(startFolder);
     checkMaterials(state, transport, startFolder);
