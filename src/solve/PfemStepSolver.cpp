@@ -166,7 +166,8 @@ struct PfemStepSolver::Impl {
 
   // Velocity and pressure references of the convergence test (the update is measured as
   // max(|du|/Uref, |dp|/pref)): Uref = max(|u^n|, sqrt(|b| L)), pref = rho |b| L, with L
-  // the size of the fluid's bounding box. Without body force: L/dt and rho Uref^2.
+  // the size of the fluid's bounding box. Without body force: rho Uref^2, and Uref = L/dt
+  // while the fluid is at rest.
   void computeScale(const Nodes& nodes, double dt, const Vector& bodyForce) {
     Vector low = Vector::Constant(1e300), high = Vector::Constant(-1e300);
     double maxSpeed = 0.0;
@@ -179,7 +180,10 @@ struct PfemStepSolver::Impl {
     const double size = (high - low).maxCoeff();
     const double g = bodyForce.norm();
     double velocity = std::max(maxSpeed, std::sqrt(g * size));
-    if (!(velocity > 0)) velocity = size / dt;
+    // Without gravity, speeds that move no particle by a millionth of the fluid's size in a
+    // step are rest: measured against them the update would have to fall below round-off
+    // (the volume correction's dilation of a drift of 1e-15 gives such speeds).
+    if (!(velocity > 1e-6 * size / dt)) velocity = size / dt;
     double pressure = laws.maxDensity() * g * size;
     if (!(pressure > 0)) pressure = laws.maxDensity() * velocity * velocity;
     scale.resize(dofs.size());

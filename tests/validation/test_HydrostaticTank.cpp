@@ -50,3 +50,23 @@ TEST(HydrostaticTank, PressureIsHydrostaticAndWaterStaysAtRest) {
     for (std::size_t k = 1; k < row.size(); ++k)
       EXPECT_NEAR(row[k], H, 0.25 * 0.01) << "gauge " << k << ", t = " << row[0];
 }
+
+// Without gravity water at rest stays at rest, with the volume correction on (issue 12,
+// row 15): the correction's dilation of a drift of 1e-15 gave speeds of 1e-11 m/s, against
+// which the nonlinear loop's update had to fall below round-off, and every step failed.
+TEST(HydrostaticTank, WithoutGravityWaterAtRestStaysAtRest) {
+  CaseRunner c("hydrostaticTank", "-noGravity");
+  c.setEntry("system/blockPfemMeshDict", "spacing", "0.01");
+  c.setEntry("constant/g", "value", "(0 0)");
+  c.setEntry("system/controlDict", "endTime", "0.2");
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+  EXPECT_NE(solver.output.find("(0 step retries)"), std::string::npos) << solver.output;
+  const CaseState end = readTimeFolder(listTimeFolders(c.dir()).back().path);
+  EXPECT_DOUBLE_EQ(end.time, 0.2);
+  for (std::size_t i = 0; i < end.nodes.size(); ++i) {
+    EXPECT_LT(end.nodes.u[i].norm(), 1e-9);
+    EXPECT_LT(std::abs(end.nodes.p[i]), 1e-6);  // Pa: no gravity, no pressure
+  }
+}
