@@ -80,3 +80,12 @@ TEST_F(SolverBadInput, LaterResultsAreNotOverwrittenUnlessAsked) {
   EXPECT_EQ(CaseRunner::read(c_->dir() / "0.05" / "pfem.vtu"), before);
   EXPECT_EQ(c_->run("pfemFoamLikeSolver", "-overwrite").exitStatus, 0);
 }
+
+// A run that fails before its first step (issue 12, row 6: gravity 1e154 inverts every
+// triangle at any dt) leaves the start folder as it was instead of rewriting it as "the
+// last good state", and says so; minDeltaT is printed as a number, not as 0.000000.
+TEST_F(SolverBadInput, FailureBeforeTheFirstStepLeavesTheStartFolder) {
+  c_->setEntry("constant/g", "value", "(0 -1e154)");
+  expectRefused({"time step below minDeltaT 1e-07", "no step was taken",
+                 "the start folder 0/ is left as it was"});
+}

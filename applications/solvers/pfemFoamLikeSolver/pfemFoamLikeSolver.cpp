@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
     checkMaterials(state, transport, startFolder);
     const fem::WallConditions walls = readWallConditions(caseDir, state.nodes.patchNames);
     const std::string startName = startFolder.filename().string();
+    const std::int64_t startIndex = state.timeIndex;
     if (!control.running(state.time))
       throw InputError("the start time " + startName + " is not before endTime " +
                        timeName(control.endTime, control.timePrecision));
@@ -166,13 +167,20 @@ int main(int argc, char** argv) {
       }
       const StepOutcome solved = step.solve(state, volumes, writes, remeshReason);
       if (!solved.converged) {
-        output.write(state);
+        // The last good state goes into its own folder, never over the start folder: when no
+        // step was taken since the start, there is nothing new to keep.
+        const bool stepsTaken = state.timeIndex > startIndex;
+        if (stepsTaken) output.write(state);
         output.finish();
-        throw InputError("time step below minDeltaT " + std::to_string(timeStep.minDeltaT()) +
+        char minimum[32];
+        std::snprintf(minimum, sizeof minimum, "%g", timeStep.minDeltaT());
+        throw InputError(std::string("time step below minDeltaT ") + minimum +
                          " at t = " + timeName(state.time, 10) +
-                         "; the last good state is written in " +
-                         timeName(state.time, control.timePrecision) +
-                         "/ (lower maxCo or check the material parameters)");
+                         (stepsTaken ? "; the last good state is written in " +
+                                           timeName(state.time, control.timePrecision) + "/"
+                                     : "; no step was taken, and the start folder " + startName +
+                                           "/ is left as it was") +
+                         " (lower maxCo or check the material parameters and gravity)");
       }
       const MotionReport moved = motion.move(state, solved.dt);
       state.time = timeStep.stepEnd(state.time);
