@@ -76,12 +76,16 @@ BoundingBox boundingBox(const std::vector<Vector>& points) {
   return box;
 }
 
-double distancePointSegment(const Vector& p, const Vector& a, const Vector& b) {
+Vector closestPointOnSegment(const Vector& p, const Vector& a, const Vector& b) {
   const Vector ab = b - a;
   const double lengthSquared = ab.squaredNorm();
-  if (lengthSquared == 0.0) return (p - a).norm();
+  if (lengthSquared == 0.0) return a;
   const double t = std::clamp((p - a).dot(ab) / lengthSquared, 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
+  return a + t * ab;
+}
+
+double distancePointSegment(const Vector& p, const Vector& a, const Vector& b) {
+  return (p - closestPointOnSegment(p, a, b)).norm();
 }
 
 bool segmentsIntersect(const Vector& a, const Vector& b, const Vector& c, const Vector& d) {

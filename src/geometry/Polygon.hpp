@@ -28,6 +28,9 @@ double polygonArea(const Polygon& polygon);
 
 BoundingBox boundingBox(const std::vector<Vector>& points);
 
+// The point of the closed segment [a, b] nearest to p (a when a == b).
+Vector closestPointOnSegment(const Vector& p, const Vector& a, const Vector& b);
+
 // Euclidean distance from p to the closed segment [a, b] (a == b allowed).
 double distancePointSegment(const Vector& p, const Vector& a, const Vector& b);
 

@@ -195,10 +195,7 @@ void attachToWalls(Body& body, const std::vector<Wall>& walls) {
     if (!onCorner)
       for (const Wall& wall : walls)
         for (std::size_t s = 0; s < wall.segmentCount(); ++s) {
-          const Vector& a = wall.segmentStart(s);
-          const Vector ab = wall.segmentEnd(s) - a;
-          const double t = std::clamp((v - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-          const Vector q = a + t * ab;
+          const Vector q = closestPointOnSegment(v, wall.segmentStart(s), wall.segmentEnd(s));
           if (const double d = (q - v).norm(); d <= closest) closest = d, target = q;
         }
     v = target;

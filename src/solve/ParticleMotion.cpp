@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/Polygon.hpp"
+
 namespace pfem {
 
 namespace {
-double cross(const Vector& a, const Vector& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Parameter s in [0, 1] where p + s (q - p) crosses segment ab, or a negative number.
 double crossing(const Vector& p, const Vector& q, const Vector& a, const Vector& b) {
@@ -18,11 +19,6 @@ double crossing(const Vector& p, const Vector& q, const Vector& a, const Vector&
   return (s >= 0 && s <= 1 && t >= 0 && t <= 1) ? s : -1;
 }
 
-Vector closestOnSegment(const Vector& x, const Vector& a, const Vector& b) {
-  const Vector w = b - a;
-  const double t = std::clamp((x - a).dot(w) / w.squaredNorm(), 0.0, 1.0);
-  return a + t * w;
-}
 }  // namespace
 
 ParticleMotion::ParticleMotion(const CaseState& state, double clearance,
@@ -87,7 +83,7 @@ bool ParticleMotion::keepOffWalls(Vector& x, const Vector& from, Vector& u, doub
   for (int pass = 0; pass < 2 && gap > 0; ++pass) {
     bool pushed = false;
     wallGrid_.forEachNear(x, gap + wallReach_, [&](int k) {
-      const Vector c = closestOnSegment(x, walls_[k][0], walls_[k][1]);
+      const Vector c = closestPointOnSegment(x, walls_[k][0], walls_[k][1]);
       const Vector away = x - c;
       const double distance = away.norm();
       if (distance >= gap) return;
