@@ -60,6 +60,20 @@ void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles) {
 
 namespace pfem {
 
+namespace {
+
+// Keeps the triangles whose drop[e] is false, in order, and sets the flags again.
+void removeTriangles(Nodes& nodes, std::vector<Triangle>& triangles,
+                     const std::vector<bool>& drop) {
+  std::size_t kept = 0;
+  for (std::size_t e = 0; e < triangles.size(); ++e)
+    if (!drop[e]) triangles[kept++] = triangles[e];
+  triangles.resize(kept);
+  setBoundaryFlags(nodes, triangles);
+}
+
+}  // namespace
+
 std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangles,
                                     const Vector& up) {
   // The slope below which an edge counts as level: 0.05 rad, about 3 degrees.
@@ -112,11 +126,7 @@ std::size_t dropWallCornerTriangles(Nodes& nodes, std::vector<Triangle>& triangl
     if (t01 < 0.5) drop[e] = true, ++dropped;
   }
   if (dropped == 0) return 0;
-  std::size_t kept = 0;
-  for (std::size_t e = 0; e < triangles.size(); ++e)
-    if (!drop[e]) triangles[kept++] = triangles[e];
-  triangles.resize(kept);
-  setBoundaryFlags(nodes, triangles);
+  removeTriangles(nodes, triangles, drop);
   return dropped;
 }
 
@@ -151,11 +161,7 @@ std::size_t dropAirAboveStillSurface(Nodes& nodes, std::vector<Triangle>& triang
       }
     }
     if (droppedNow == 0) break;
-    std::size_t kept = 0;
-    for (std::size_t e = 0; e < triangles.size(); ++e)
-      if (!drop[e]) triangles[kept++] = triangles[e];
-    triangles.resize(kept);
-    setBoundaryFlags(nodes, triangles);
+    removeTriangles(nodes, triangles, drop);
     dropped += droppedNow;
   }
   return dropped;
