@@ -213,6 +213,14 @@ void attachToWalls(Body& body, const std::vector<Wall>& walls) {
 
 }  // namespace
 
+BoundingBox readBox(const Dictionary& dict) {
+  dict.checkKeys({"min", "max"});
+  const BoundingBox box{dict.get<Vector>("min"), dict.get<Vector>("max")};
+  if (!(box.max.array() > box.min.array()).all())
+    dict.error("max", "expected max above min in every direction");
+  return box;
+}
+
 Scene Scene::read(const Dictionary& dict, const std::vector<std::string>& materialNames) {
   checkTopLevelKeys(dict);
   Scene scene;

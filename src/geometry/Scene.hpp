@@ -47,6 +47,10 @@ struct Scene {
   void checkArrangement() const;
 };
 
+// A box of a dictionary, `{ min (x0 y0); max (x1 y1); }` (a function's region, the solver's
+// domain): InputError for another key, or at `max` unless it is above min in every direction.
+BoundingBox readBox(const Dictionary& dict);
+
 struct PlacedNodes {
   std::vector<std::size_t> wallNodesPerPatch;  // nodes owned by each wall
   std::vector<std::size_t> particlesPerBody;

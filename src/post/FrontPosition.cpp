@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "geometry/Scene.hpp"
+
 namespace pfem {
 
 namespace {
@@ -84,11 +86,9 @@ FrontPosition::FrontPosition(const std::string& name, const Dictionary& dict,
   if (!(direction_.norm() > 0)) dict.error("direction", "expected a non-zero vector");
   direction_.normalize();
   if (const Dictionary* region = dict.findDict("region")) {
-    region->checkKeys({"min", "max"});
-    regionMin_ = region->get<Vector>("min");
-    regionMax_ = region->get<Vector>("max");
-    if (!(regionMax_.array() > regionMin_.array()).all())
-      region->error("max", "expected max above min in every direction");
+    const BoundingBox box = readBox(*region);
+    regionMin_ = box.min;
+    regionMax_ = box.max;
   }
 }
 

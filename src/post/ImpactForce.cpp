@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <stdexcept>
 #include <string>
-#include <unordered_map>
+#include <unordered_set>
+
+#include "fem/P1Element.hpp"
+#include "geometry/Scene.hpp"
 
 namespace pfem {
 
@@ -17,32 +19,22 @@ std::uint64_t edgeKey(int a, int b) {
   return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
 }
 
-// D = sym(grad u) of a P1 velocity on the (counter-clockwise) triangle t.
+// D = sym(grad u) of the P1 velocity on triangle t (zero on a degenerate one).
 Tensor strainRateOf(const Nodes& nodes, const Triangle& t) {
-  const Vector &xa = nodes.x[t[0]], &xb = nodes.x[t[1]], &xc = nodes.x[t[2]];
-  const double twiceArea = (xb - xa).x() * (xc - xa).y() - (xb - xa).y() * (xc - xa).x();
-  Tensor gradient = Tensor::Zero();  // grad u, (i, j) = d u_i / d x_j
-  for (int m = 0; m < 3; ++m) {
-    const Vector& p = nodes.x[t[(m + 1) % 3]];
-    const Vector& q = nodes.x[t[(m + 2) % 3]];
-    const Vector shapeGradient(p.y() - q.y(), q.x() - p.x());  // times 1 / twiceArea
-    gradient += nodes.u[t[m]] * shapeGradient.transpose() / twiceArea;
-  }
-  return 0.5 * (gradient + gradient.transpose());
+  fem::ElementGeometry geometry;
+  if (!fem::computeGeometry({nodes.x[t[0]], nodes.x[t[1]], nodes.x[t[2]]}, geometry))
+    return Tensor::Zero();
+  return fem::strainRate(geometry, {nodes.u[t[0]], nodes.u[t[1]], nodes.u[t[2]]});
 }
 
 }  // namespace
 
-WallForce forceOnWall(const CaseState& state, const std::vector<double>& elementViscosity,
+WallForce forceOnWall(const CaseState& state, const TriangleViscosity& viscosity,
                       const std::function<bool(std::size_t segment)>& selected) {
   const Nodes& nodes = state.nodes;
-  if (elementViscosity.size() != state.triangles.size())
-    throw std::logic_error("forceOnWall: " + std::to_string(elementViscosity.size()) +
-                           " viscosities for " + std::to_string(state.triangles.size()) +
-                           " triangles");
-  std::unordered_map<std::uint64_t, std::size_t> wanted;
+  std::unordered_set<std::uint64_t> wanted;
   for (std::size_t s = 0; s < state.wallSegments.size(); ++s)
-    if (selected(s)) wanted.emplace(edgeKey(state.wallSegments[s][0], state.wallSegments[s][1]), s);
+    if (selected(s)) wanted.insert(edgeKey(state.wallSegments[s][0], state.wallSegments[s][1]));
 
   WallForce result;
   Vector normalSum = Vector::Zero();
@@ -58,7 +50,7 @@ WallForce forceOnWall(const CaseState& state, const std::vector<double>& element
       if (!(length > 0)) continue;
       const Vector normal(edge.y() / length, -edge.x() / length);
       // tau = 2 eta D(u) of the triangle.
-      const Tensor tau = 2.0 * elementViscosity[e] * strainRateOf(nodes, t);
+      const Tensor tau = 2.0 * viscosity(e) * strainRateOf(nodes, t);
       const Vector pressureForce = 0.5 * (nodes.p[a] + nodes.p[b]) * length * normal;
       const Vector viscousForce = -length * (tau * normal);
       result.pressure += pressureForce;
@@ -76,27 +68,25 @@ int segmentPatch(const Nodes& nodes, const Segment& segment) {
   return std::max(nodes.patch[segment[0]], nodes.patch[segment[1]]);
 }
 
-std::vector<double> elementViscosities(const CaseState& state,
-                                       const TransportProperties& transport) {
+double triangleViscosity(const CaseState& state, const TransportProperties& transport,
+                         std::size_t triangle) {
   const Nodes& nodes = state.nodes;
-  std::vector<double> eta(state.triangles.size(), 0.0);
+  const Triangle& t = state.triangles[triangle];
+  double pressure = 0;
+  int particles = 0;
+  for (int v : t)
+    if (!nodes.isWall(v)) pressure += nodes.p[v], ++particles;
+  if (particles == 0) return 0.0;
+  pressure /= particles;
+  const Tensor strainRate = strainRateOf(nodes, t);
+  double eta = 0;
   std::vector<double> history, updated;
-  for (std::size_t e = 0; e < state.triangles.size(); ++e) {
-    const Triangle& t = state.triangles[e];
-    double pressure = 0;
-    int particles = 0;
-    for (int v : t)
-      if (!nodes.isWall(v)) pressure += nodes.p[v], ++particles;
-    if (particles == 0) continue;
-    pressure /= particles;
-    const Tensor strainRate = strainRateOf(nodes, t);
-    for (int v : t) {
-      if (nodes.isWall(v)) continue;
-      const ConstitutiveLaw& law = *transport.materials.at(std::size_t(nodes.material[v])).law;
-      history.assign(std::size_t(law.historySize()), 0.0);
-      updated.assign(history.size(), 0.0);
-      eta[e] += law.viscosity(strainRate, pressure, 0.0, history, updated) / particles;
-    }
+  for (int v : t) {
+    if (nodes.isWall(v)) continue;
+    const ConstitutiveLaw& law = *transport.materials.at(std::size_t(nodes.material[v])).law;
+    history.assign(std::size_t(law.historySize()), 0.0);
+    updated.assign(history.size(), 0.0);
+    eta += law.viscosity(strainRate, pressure, 0.0, history, updated) / particles;
   }
   return eta;
 }
@@ -138,13 +128,7 @@ ImpactForce::ImpactForce(const std::string& name, const Dictionary& dict,
                  "expected (first last), two segment numbers from 0 with first <= last");
     segments_ = std::make_pair(int(range[0]), int(range[1]));
   }
-  if (const Dictionary* box = dict.findDict("box")) {
-    box->checkKeys({"min", "max"});
-    const Vector low = box->get<Vector>("min"), high = box->get<Vector>("max");
-    if (!(high.array() > low.array()).all())
-      box->error("max", "expected max above min in every direction");
-    box_ = std::make_pair(low, high);
-  }
+  if (const Dictionary* box = dict.findDict("box")) box_ = readBox(*box);
   if (dict.found("width")) {
     width_ = dict.get<double>("width");
     if (!(*width_ > 0) || !std::isfinite(*width_))
@@ -157,33 +141,34 @@ ImpactForce::ImpactForce(const std::string& name, const Dictionary& dict,
   }
 }
 
-bool ImpactForce::selected(const CaseState& state, std::size_t segment) const {
-  const Segment& s = state.wallSegments[segment];
-  const int patch = segmentPatch(state.nodes, s);
-  if (std::find(patches_.begin(), patches_.end(), patch) == patches_.end()) return false;
-  if (segments_) {
-    // Its number along its patch's polyline: the segments of a wall come in order.
-    int number = 0;
-    for (std::size_t k = 0; k < segment; ++k)
-      number += segmentPatch(state.nodes, state.wallSegments[k]) == patch;
-    if (number < segments_->first || number > segments_->second) return false;
+std::vector<bool> ImpactForce::selection(const CaseState& state) const {
+  std::vector<bool> selected(state.wallSegments.size(), false);
+  // Each segment's number along its patch's polyline: the segments of a wall come in order.
+  std::vector<int> number(state.nodes.patchNames.size(), 0);
+  for (std::size_t k = 0; k < state.wallSegments.size(); ++k) {
+    const Segment& s = state.wallSegments[k];
+    const int patch = segmentPatch(state.nodes, s);
+    const int along = patch >= 0 && patch < int(number.size()) ? number[patch]++ : -1;
+    if (std::find(patches_.begin(), patches_.end(), patch) == patches_.end()) continue;
+    if (segments_ && (along < segments_->first || along > segments_->second)) continue;
+    if (box_) {
+      const Vector middle = 0.5 * (state.nodes.x[s[0]] + state.nodes.x[s[1]]);
+      if ((middle.array() < box_->min.array()).any() || (middle.array() > box_->max.array()).any())
+        continue;
+    }
+    selected[k] = true;
   }
-  if (box_) {
-    const Vector middle = 0.5 * (state.nodes.x[s[0]] + state.nodes.x[s[1]]);
-    if ((middle.array() < box_->first.array()).any() ||
-        (middle.array() > box_->second.array()).any())
-      return false;
-  }
-  return true;
+  return selected;
 }
 
-void ImpactForce::open(const CaseState& state, const WallForce& first) {
+void ImpactForce::open(const CaseState& state, const std::vector<bool>& selected,
+                       const WallForce& first) {
   // The normal of Fn: given, else the wetted segments' normal out of the fluid, else the
   // selected segments' left normal along their polylines (a dry wall at the start).
   Vector normal = normal_ ? *normal_ : first.normal;
   if (normal == Vector::Zero()) {
     for (std::size_t k = 0; k < state.wallSegments.size(); ++k)
-      if (selected(state, k)) {
+      if (selected[k]) {
         const Vector edge =
             state.nodes.x[state.wallSegments[k][1]] - state.nodes.x[state.wallSegments[k][0]];
         normal += Vector(-edge.y(), edge.x());
@@ -208,9 +193,12 @@ void ImpactForce::open(const CaseState& state, const WallForce& first) {
 }
 
 void ImpactForce::execute(const CaseState& state) {
-  const WallForce force = forceOnWall(state, elementViscosities(state, transport_),
-                                      [&](std::size_t k) { return selected(state, k); });
-  if (!file_) open(state, force);
+  // Only the wetted triangles of the selected segments are asked for their viscosity.
+  const std::vector<bool> selected = selection(state);
+  const WallForce force = forceOnWall(
+      state, [&](std::size_t e) { return triangleViscosity(state, transport_, e); },
+      [&](std::size_t k) { return selected[k]; });
+  if (!file_) open(state, selected, force);
   const Vector n = *normal_, t(n.y(), -n.x());
   last_ = force.total;
   lastTime_ = state.time;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/CaseState.hpp"
+#include "geometry/Polygon.hpp"
 #include "materials/TransportProperties.hpp"
 #include "post/DataFile.hpp"
 #include "post/FunctionObject.hpp"
@@ -32,20 +33,23 @@ struct WallForce {
                                      // (length-weighted, unit; zero when none is wetted)
 };
 
+// eta [Pa s] of a triangle (an index into state.triangles).
+using TriangleViscosity = std::function<double(std::size_t triangle)>;
+
 // Sums over the wall segments (indices into state.wallSegments) for which `selected` is
-// true. elementViscosity: eta of each triangle of state.triangles [Pa s].
-WallForce forceOnWall(const CaseState& state, const std::vector<double>& elementViscosity,
+// true; `viscosity` is asked only for the triangles on those segments.
+WallForce forceOnWall(const CaseState& state, const TriangleViscosity& viscosity,
                       const std::function<bool(std::size_t segment)>& selected);
 
 // The patch a wall segment belongs to: its nodes' patch, the later one where they differ (a
 // wall's first node may be the corner node of an earlier wall, which owns it).
 int segmentPatch(const Nodes& nodes, const Segment& segment);
 
-// eta of each triangle: the mean over its particles of their law's viscosity at the
-// triangle's strain rate and mean pressure (a law's history is not read: an elastic phase's
-// stress is left out of tau).
-std::vector<double> elementViscosities(const CaseState& state,
-                                       const TransportProperties& transport);
+// eta of a triangle: the mean over its particles of their law's viscosity at the triangle's
+// strain rate and mean pressure (a law's history is not read: an elastic phase's stress is
+// left out of tau).
+double triangleViscosity(const CaseState& state, const TransportProperties& transport,
+                         std::size_t triangle);
 
 // The force of the flow on walls, each step (or over time folders, computeImpactForce):
 //
@@ -73,15 +77,16 @@ class ImpactForce : public FunctionObject {
   std::string summary() const override;
 
  private:
-  bool selected(const CaseState& state, std::size_t segment) const;
-  void open(const CaseState& state, const WallForce& first);
+  // Per wall segment: whether it is one of this function's.
+  std::vector<bool> selection(const CaseState& state) const;
+  void open(const CaseState& state, const std::vector<bool>& selected, const WallForce& first);
 
   std::string name_;
   FunctionContext context_;
   std::vector<std::string> patchNames_;
   std::vector<int> patches_;
   std::optional<std::pair<int, int>> segments_;
-  std::optional<std::pair<Vector, Vector>> box_;
+  std::optional<BoundingBox> box_;
   std::optional<double> width_;
   std::optional<Vector> normal_;
   TransportProperties transport_;

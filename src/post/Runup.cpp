@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "geometry/Scene.hpp"
+
 namespace pfem {
 
 namespace {
@@ -18,11 +20,8 @@ Polygon readRegion(const Dictionary& dict) {
       region.error("points", "expected a simple polygon with an area, its points in order");
     return polygon;
   }
-  region.checkKeys({"min", "max"});
-  const Vector low = region.get<Vector>("min"), high = region.get<Vector>("max");
-  if (!(high.array() > low.array()).all())
-    region.error("max", "expected max above min in every direction");
-  return {low, {high.x(), low.y()}, high, {low.x(), high.y()}};
+  const BoundingBox box = readBox(region);
+  return {box.min, {box.max.x(), box.min.y()}, box.max, {box.min.x(), box.max.y()}};
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/Scene.hpp"
+
 namespace pfem {
 
 namespace {
@@ -57,11 +59,8 @@ PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
       w->error("clearance", "expected a fraction of h in [0, 0.5)");
   }
   if (const Dictionary* d = dict.findDict("domain")) {
-    d->checkKeys({"min", "max"});
-    DomainBox box{d->get<Vector>("min"), d->get<Vector>("max")};
-    if (!(box.max.array() > box.min.array()).all())
-      d->error("max", "expected max above min in every direction");
-    c.domain = box;
+    const BoundingBox box = readBox(*d);
+    c.domain = DomainBox{box.min, box.max};
   }
   if (const Dictionary* v = dict.findDict("volumeCorrection")) {
     v->checkKeys({"active", "relaxationSteps"});

@@ -30,10 +30,12 @@ CaseState lastState(const CaseRunner& c) {
 
 // The segments whose two nodes satisfy `where`.
 WallForce forceWhere(const CaseState& state, const std::function<bool(const Vector&)>& where) {
-  return forceOnWall(state, std::vector<double>(state.triangles.size(), mu), [&](std::size_t s) {
-    return where(state.nodes.x[state.wallSegments[s][0]]) &&
-           where(state.nodes.x[state.wallSegments[s][1]]);
-  });
+  return forceOnWall(
+      state, [](std::size_t) { return mu; },
+      [&](std::size_t s) {
+        return where(state.nodes.x[state.wallSegments[s][0]]) &&
+               where(state.nodes.x[state.wallSegments[s][1]]);
+      });
 }
 
 }  // namespace
@@ -120,4 +122,31 @@ TEST(ImpactForce, FunctionObjectAndUtilityGiveTheHydrostaticForce) {
       << again.output;
   EXPECT_EQ(c.run("computeImpactForce", "-overwrite -latestTime").exitStatus, 0);
   EXPECT_TRUE(std::filesystem::exists(c.dir() / "postProcessing/bankForce/1/force.dat"));
+}
+
+// Parts of one patch: hydrostaticTank's single wall `tank` runs up the left side (30
+// segments of h = 0.005 m), along the bed (20) and up the right side (30). Its first 30
+// segments carry the left side's 1/2 rho g H^2, a box around the bed the bed's rho g H L.
+TEST(ImpactForce, SegmentRangeAndBoxSelectPartsOfAPatch) {
+  CaseRunner c("hydrostaticTank", "-parts");
+  c.setEntry("system/controlDict", "endTime", "0.1");
+  std::string control = CaseRunner::read(c.dir() / "system/controlDict");
+  control.insert(control.find('{', control.find("functions")) + 1,
+                 "\n    leftSide { type impactForce; patches (tank); segments (0 29); }"
+                 "\n    bed { type impactForce; patches (tank); box { min (-0.01 -0.01); "
+                 "max (0.11 0.001); } width 2; }\n");
+  CaseRunner::write(c.dir() / "system/controlDict", control);
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+  const auto left = CaseRunner::table(c.dir() / "postProcessing/leftSide/0/force.dat");
+  const auto bed = CaseRunner::table(c.dir() / "postProcessing/bed/0/force.dat");
+  ASSERT_FALSE(left.empty());
+  ASSERT_FALSE(bed.empty());
+  const double side = 0.5 * rho * g * H * H, weight = rho * g * H * 0.1;
+  EXPECT_NEAR(left.back()[1], -side, 1e-9 * side);  // time Fx Fy Fn Ft
+  EXPECT_NEAR(left.back()[2], 0.0, 1e-9 * side);
+  EXPECT_NEAR(bed.back()[2], -weight, 1e-9 * weight);
+  EXPECT_NEAR(bed.back()[1], 0.0, 1e-9 * weight);
+  EXPECT_NEAR(bed.back()[6], -2 * weight, 1e-9 * weight);  // FyWidth over 2 m [N]
 }

@@ -60,8 +60,10 @@ DomainBox solverDomain(const fs::path& caseDir, const CaseState& state) {
   const fs::path solution = caseDir / "system" / "pfemSolution";
   if (fs::exists(solution)) {
     const Dictionary dict = Dictionary::fromFile(solution);
-    if (const Dictionary* d = dict.findDict("domain"))
-      return DomainBox{d->get<Vector>("min"), d->get<Vector>("max")};
+    if (const Dictionary* d = dict.findDict("domain")) {
+      const BoundingBox box = readBox(*d);
+      return DomainBox{box.min, box.max};
+    }
   }
   return ParticleMotion::defaultDomain(state);
 }
