@@ -42,28 +42,23 @@ struct Alpha {
 // the solver checks the rest of it.
 // Both with the solver's range (readAlpha), so that 0/ is never meshed with an alpha the
 // solver refuses.
-Alpha initialAlpha(const fs::path& caseDir, const Dictionary& meshDict) {
+// `solution`: system/pfemSolution, or nullptr when the case has none.
+Alpha initialAlpha(const Dictionary& meshDict, const Dictionary* solution) {
   Alpha alpha;
   if (meshDict.found("alpha"))
     alpha = {readAlpha(meshDict, "alpha", alpha.value), "system/blockPfemMeshDict alpha"};
-  const fs::path solution = caseDir / "system" / "pfemSolution";
-  if (!fs::exists(solution)) return alpha;
-  const Dictionary dict = Dictionary::fromFile(solution);
-  const Dictionary* remeshing = dict.findDict("remeshing");
+  if (!solution) return alpha;
+  const Dictionary* remeshing = solution->findDict("remeshing");
   if (!remeshing || !remeshing->found("alpha")) return alpha;
   return {readAlpha(*remeshing, "alpha", alpha.value), "system/pfemSolution remeshing/alpha"};
 }
 
 // The box outside which the solver removes particles: system/pfemSolution's `domain` if
 // given (only that entry is read here), else the solver's default from the walls.
-DomainBox solverDomain(const fs::path& caseDir, const CaseState& state) {
-  const fs::path solution = caseDir / "system" / "pfemSolution";
-  if (fs::exists(solution)) {
-    const Dictionary dict = Dictionary::fromFile(solution);
-    if (const Dictionary* d = dict.findDict("domain")) {
-      const BoundingBox box = readBox(*d);
-      return DomainBox{box.min, box.max};
-    }
+DomainBox solverDomain(const Dictionary* solution, const CaseState& state) {
+  if (const Dictionary* d = solution ? solution->findDict("domain") : nullptr) {
+    const BoundingBox box = readBox(*d);
+    return DomainBox{box.min, box.max};
   }
   return ParticleMotion::defaultDomain(state);
 }
@@ -180,7 +175,13 @@ int blockPfemMesh(int argc, char** argv) {
   const Dictionary meshDict = Dictionary::fromFile(caseDir / "system" / "blockPfemMeshDict");
   const Scene scene = Scene::read(meshDict, transport.names());
   scene.checkArrangement();
-  const Alpha alpha = initialAlpha(caseDir, meshDict);
+  // system/pfemSolution is optional here; only remeshing/alpha and domain are read.
+  const fs::path solutionFile = caseDir / "system" / "pfemSolution";
+  const std::optional<Dictionary> solution =
+      fs::exists(solutionFile) ? std::optional<Dictionary>(Dictionary::fromFile(solutionFile))
+                               : std::nullopt;
+  const Dictionary* solutionDict = solution ? &*solution : nullptr;
+  const Alpha alpha = initialAlpha(meshDict, solutionDict);
   const double readSeconds = clock.seconds();
 
   const fs::path zero = caseDir / timeName(0.0);
@@ -195,7 +196,7 @@ int blockPfemMesh(int argc, char** argv) {
   for (const Body& body : scene.bodies)
     elastic = elastic || transport.materials[body.materialIndex].shearModulus.has_value();
   if (elastic) state.nodes.elasticStress.assign(state.nodes.size(), {0.0, 0.0, 0.0});
-  checkBodiesInDomain(scene, placed, state, solverDomain(caseDir, state));
+  checkBodiesInDomain(scene, placed, state, solverDomain(solutionDict, state));
   const double placeSeconds = clock.seconds();
 
   // 3. The initial mesh.
