@@ -189,10 +189,34 @@ void computeElementResidual(const ElementGeometry& g, const ElementCoefficients&
   }
 }
 
-Tensor strainRate(const ElementGeometry& g, const ElementVelocities& velocity) {
+Tensor velocityGradient(const ElementGeometry& g, const ElementVelocities& velocity) {
   Tensor gradient = Tensor::Zero();  // (grad u)_ij = ∂u_i/∂x_j
   for (int a = 0; a < nodesPerElement; ++a) gradient += velocity[a] * g.gradients[a].transpose();
+  return gradient;
+}
+
+Tensor strainRate(const ElementGeometry& g, const ElementVelocities& velocity) {
+  const Tensor gradient = velocityGradient(g, velocity);
   return 0.5 * (gradient + gradient.transpose());
+}
+
+void addPrestress(const ElementGeometry& g, const Tensor& prestress, ElementVector& f) {
+  for (int a = 0; a < nodesPerElement; ++a) {
+    const Vector force = g.measure * (prestress * g.gradients[a]);
+    for (int i = 0; i < dim; ++i) f[localDof(a, i)] -= force[i];
+  }
+}
+
+void addViscousTangent(const ElementGeometry& g, const Tensor& strainRate, double slope,
+                       ElementMatrix& K, ElementVector& f) {
+  ElementVector b = ElementVector::Zero();  // b(ai) = D : D(N_a e_i) = (D ∇N_a)_i
+  for (int a = 0; a < nodesPerElement; ++a) {
+    const Vector d = strainRate * g.gradients[a];
+    for (int i = 0; i < dim; ++i) b[localDof(a, i)] = d[i];
+  }
+  const double weight = g.measure * slope;
+  K.noalias() += (weight * b) * b.transpose();
+  f += (weight * strainRate.squaredNorm()) * b;
 }
 
 }  // namespace pfem::fem

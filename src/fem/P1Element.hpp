@@ -112,7 +112,27 @@ void computeElementResidual(const ElementGeometry& g, const ElementCoefficients&
                             const Vector& bodyForce, const ElementVelocities& oldVelocity,
                             const ElementVector& y, ElementVector& r);
 
+// Velocity gradient (grad u)_ij = ∂u_i/∂x_j of a P1 velocity field, constant on the element.
+Tensor velocityGradient(const ElementGeometry& g, const ElementVelocities& velocity);
 // Strain rate D = sym(grad u) of a P1 velocity field (its shear rate: pfem::shearRate).
 Tensor strainRate(const ElementGeometry& g, const ElementVelocities& velocity);
+
+// Prestress: a deviatoric stress tau_0 that does not depend on the unknowns (the elastic
+// stress carried over from the last step, materials/BinghamMohrCoulomb.hpp) adds ∫ tau_0 : ∇w
+// to the left of the momentum equation, so f(ai) -= A (tau_0 ∇N_a)_i.
+void addPrestress(const ElementGeometry& g, const Tensor& prestress, ElementVector& f);
+
+// The tangent of a shear-rate-dependent viscosity, for the matrix M of the step's
+// fixed-point map (solve/PfemStepSolver.hpp) and not for its residual: with tau = 2 eta(s) D,
+// s = |gdot| = sqrt(2 D:D), d tau = 2 eta dD + (4 eta'/s)(D:dD) D, so
+//   K(ai, bj) += A slope b_ai b_bj,  b_ai = D : D(N_a e_i) = (D ∇N_a)_i,  slope = 4 eta'/s,
+// with D the strain rate of the iterate y the element is assembled at. The map stays
+// G(y) = y + M^-1 (f - A y) = M^-1 (f + T y) with T the added part, and T y = A slope (D:D) b:
+//   f(ai) += A slope (D:D) b_ai.
+// In simple shear this is the Newton linearization of tau(gdot): the tangent viscosity
+// d tau / d gdot = eta + s eta' in D's own direction (mu + n tau_y exp(-n s) for the
+// regularized Bingham law, positive), eta across it; so M stays positive definite.
+void addViscousTangent(const ElementGeometry& g, const Tensor& strainRate, double slope,
+                       ElementMatrix& K, ElementVector& f);
 
 }  // namespace pfem::fem

@@ -101,7 +101,10 @@ bool SystemAssembler::onePerElement(std::span<const double> elementDensity,
                                     const AssemblyParameters& parameters) const {
   const std::size_t n = elements_.size();
   return elementDensity.size() == n && elementViscosity.size() == n &&
-         (parameters.elementDilation.empty() || parameters.elementDilation.size() == n);
+         (parameters.elementDilation.empty() || parameters.elementDilation.size() == n) &&
+         (parameters.elementPrestress.empty() || parameters.elementPrestress.size() == n) &&
+         parameters.elementTangentSlope.size() == parameters.elementStrainRate.size() &&
+         (parameters.elementTangentSlope.empty() || parameters.elementTangentSlope.size() == n);
 }
 
 namespace {
@@ -125,8 +128,11 @@ bool prepareElement(std::size_t e, const Triangle& t, const std::vector<Vector>&
   coefficients.dilation = parameters.elementDilation.empty() ? 0.0 : parameters.elementDilation[e];
   coefficients.density = density;
   coefficients.viscosity = viscosity;
-  coefficients.tau = stabilizationTau(parameters.tauFactor, density, viscosity, parameters.dt,
-                                      elementSize(geometry));
+  coefficients.tau = stabilizationTau(parameters.tauFactor, density,
+                                      parameters.elementStabilizationViscosity.empty()
+                                          ? viscosity
+                                          : parameters.elementStabilizationViscosity[e],
+                                      parameters.dt, elementSize(geometry));
   return true;
 }
 }  // namespace
@@ -156,6 +162,11 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
                         elementViscosity[e], parameters, geometry, coefficients, uOld))
       return static_cast<long>(e);
     computeElementSystem(geometry, coefficients, parameters.bodyForce, uOld, K, f);
+    if (!parameters.elementPrestress.empty())
+      addPrestress(geometry, parameters.elementPrestress[e], f);
+    if (!parameters.elementTangentSlope.empty() && parameters.elementTangentSlope[e] != 0.0)
+      addViscousTangent(geometry, parameters.elementStrainRate[e],
+                        parameters.elementTangentSlope[e], K, f);
 
     const int* slot = slots_[e].data();
     const double* k = K.data();
@@ -197,6 +208,8 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
     for (int k = 0; k < dofsPerElement; ++k) local[k] = values_[row[k]];
     computeElementResidual(geometry, coefficients, parameters.bodyForce, uOld, local,
                            elementResidual);
+    if (!parameters.elementPrestress.empty())
+      addPrestress(geometry, parameters.elementPrestress[e], elementResidual);
     for (int k = 0; k < dofsPerElement; ++k) out[row[k]] += elementResidual[k];
   }
   r = rhs_.head(size);

@@ -26,6 +26,17 @@ struct AssemblyParameters {
   const std::vector<Vector>* startPositions = nullptr;
   // s_e of each element (ElementCoefficients::dilation); empty: 0 everywhere.
   std::span<const double> elementDilation = {};
+  // The prestress of each element (addPrestress); empty: none (a scene without an elastic
+  // phase).
+  std::span<const Tensor> elementPrestress = {};
+  // The viscosity's tangent in the matrix (addViscousTangent): each element's slope 4 eta'/s
+  // and strain rate at the iterate; empty: none (a constant viscosity). assemble() only.
+  std::span<const double> elementTangentSlope = {};
+  std::span<const Tensor> elementStrainRate = {};
+  // The viscosity that the PSPG parameter tau of each element takes (empty: the element's
+  // viscosity). A state-dependent viscosity gives it from the start of the step, so that
+  // the stabilization does not change from one iterate to the next.
+  std::span<const double> elementStabilizationViscosity = {};
 };
 
 class SystemAssembler {

@@ -9,10 +9,19 @@
 //   landslide { transportModel BinghamMohrCoulomb; rho 1379; mu 1; phi 35; c 0; n 1000; G 1e6; }
 //
 // phi is the friction angle in degrees, c the cohesion [Pa], n the regularization [s], G the
-// optional shear modulus [Pa] of the elastic phase, whose deviatoric elastic stress is the
-// law's history (3 values: xx, yy, xy). The elastic update itself (paper eq. 6) is not
-// written yet: the history passes through unchanged, and the step solver refuses this law
-// until it evaluates laws per iteration (solve/PfemStepSolver).
+// optional shear modulus [Pa] of the elastic phase (paper eq. 6).
+//
+// Elastic phase (doc/theory.md, "Elastic phase"). With G, the deviatoric elastic stress
+// tau_e is the law's history (3 values: xx, yy, xy; Nodes::elasticStress). Below yield the
+// material is viscoelastic, tau = 2 mu D + tau_e, with tau_e updated incrementally and
+// objectively over the step,
+//   tau_e^{n+1} = R tau_e^n R^T + 2 G dt D^{n+1},   R the rotation by the angle w dt,
+// (the Jaumann rate integrated with the exact rotation of the spin w, so that a body that
+// only turns keeps the magnitude of its stress). So in the step tau = 2 (mu + G dt) D +
+// R tau_e^n R^T: a viscosity mu + G dt and a prestress. Where this trial stress reaches the
+// yield stress, |tau| = sqrt(tau:tau / 2) >= tau_y (|tau| is tau_xy in simple shear), the
+// material flows as the regularized Bingham fluid above and tau_e is released (zero), as
+// the paper's eq. 6 has gamma_e = 0 once the yield stress is reached.
 #include "materials/ConstitutiveLaw.hpp"
 
 namespace pfem {
@@ -36,8 +45,9 @@ class BinghamMohrCoulomb final : public ConstitutiveLaw {
   static BinghamMohrCoulomb read(const std::string& phase, const Dictionary& dict);
 
   const std::string& model() const override { return typeName; }
-  double viscosity(const Tensor& strainRate, double pressure, double dt,
-                   std::span<const double> history, std::span<double> updated) const override;
+  StressResponse evaluate(const Tensor& strainRate, double spin, double pressure, double dt,
+                          std::span<const double> history,
+                          std::span<double> updated) const override;
   bool isNonlinear() const override { return true; }
   int historySize() const override { return parameters_.shearModulus ? 3 : 0; }
   std::optional<double> shearModulus() const override { return parameters_.shearModulus; }
@@ -45,6 +55,9 @@ class BinghamMohrCoulomb final : public ConstitutiveLaw {
 
   // tau_y = c + max(p, 0) tan(phi) [Pa].
   double yieldStress(double pressure) const;
+  // The viscoplastic viscosity mu + tau_y (1 - exp(-n |gdot|)) / |gdot| [Pa s] and its
+  // slope d eta / d|gdot|.
+  StressResponse viscoplastic(const Tensor& strainRate, double pressure) const;
 
  private:
   Parameters parameters_;

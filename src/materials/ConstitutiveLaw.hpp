@@ -6,13 +6,13 @@
 // New() picks the law by the phase's `transportModel` through one name table.
 //
 // The interface is made for evaluation per element at every nonlinear iteration, inside the
-// fixed-point loop that also updates the geometry, so that a pressure- and
-// shear-rate-dependent law needs no loop of its own; a law with history (the elastic
-// stress of an elastic phase, later a plastic strain) reads the particle's values at the
-// start of the step and writes the updated ones, which the caller commits to the particles
-// once, when the step has converged (a failed attempt leaves them as they were). Today the
-// step solver evaluates the laws once per mesh and so accepts only laws whose viscosity is
-// a constant (materials/MaterialLaws.hpp).
+// fixed-point loop that also updates the geometry (solve/PfemStepSolver), so that a
+// pressure- and shear-rate-dependent law needs no loop of its own. A law with history (the
+// elastic stress of an elastic phase, later a plastic strain) reads the particle's values
+// at the start of the step and writes the updated ones, which the caller commits to the
+// particles once, when the step has converged (a failed attempt leaves them as they were).
+// A water-only scene pays nothing: a law that is not isNonlinear() is evaluated once per
+// mesh and no strain rate is ever computed for it.
 #include <memory>
 #include <optional>
 #include <span>
@@ -23,6 +23,16 @@
 #include "io/Dictionary.hpp"
 
 namespace pfem {
+
+// The deviatoric stress a law gives for one element: tau = 2 viscosity D + prestress.
+// viscositySlope, d eta / d|gdot| at the evaluated state, gives the step solver the
+// tangent of the stress, d tau = 2 eta dD + 2 eta' d|gdot| D, for the matrix of its
+// fixed-point map (fem/P1Element.hpp: addViscousTangent); zero for a constant viscosity.
+struct StressResponse {
+  double viscosity = 0.0;             // eta [Pa s]
+  Tensor prestress = Tensor::Zero();  // [Pa]: the elastic stress carried over, or zero
+  double viscositySlope = 0.0;        // d eta / d|gdot| [Pa s^2]
+};
 
 class ConstitutiveLaw {
  public:
@@ -38,11 +48,19 @@ class ConstitutiveLaw {
   virtual const std::string& model() const = 0;  // its transportModel name
   double density() const { return density_; }    // [kg/m^3]
 
-  // Apparent viscosity eta [Pa s] at the strain rate D [1/s], the pressure p [Pa] and the
-  // step dt [s], from the history at the start of the step (historySize() values; empty
-  // when there is none); writes the history at the end of the step into `updated`.
-  virtual double viscosity(const Tensor& strainRate, double pressure, double dt,
-                           std::span<const double> history, std::span<double> updated) const = 0;
+  // The deviatoric stress of the step, tau = 2 eta D + prestress (D = strainRate [1/s],
+  // linear in the unknown velocity; the prestress does not depend on it), at the pressure
+  // p [Pa], the spin w = (du_y/dx - du_x/dy)/2 [1/s] and the step dt [s], from the history
+  // at the start of the step (historySize() values; empty when there is none); writes the
+  // history at the end of the step into `updated`. With dt = 0 (post-processing a written
+  // state) it gives the stress of that state.
+  virtual StressResponse evaluate(const Tensor& strainRate, double spin, double pressure, double dt,
+                                  std::span<const double> history,
+                                  std::span<double> updated) const = 0;
+  // evaluate()'s viscosity for a law without history (a convenience of tests and tools).
+  double viscosity(const Tensor& strainRate, double pressure) const {
+    return evaluate(strainRate, 0.0, pressure, 0.0, {}, {}).viscosity;
+  }
 
   // False when viscosity() is a constant: the step solver then evaluates it once per mesh
   // and never computes strain rates (a water-only scene pays nothing for other laws).

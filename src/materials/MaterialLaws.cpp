@@ -1,6 +1,7 @@
 #include "materials/MaterialLaws.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "core/InputError.hpp"
 
@@ -10,12 +11,12 @@ MaterialLaws::MaterialLaws(const TransportProperties& properties) {
   if (properties.materials.empty())
     throw InputError(SourceLocation{}, "phases", "expected at least one phase");
   for (const MaterialProperties& phase : properties.materials) {
-    if (phase.law->isNonlinear())
-      throw InputError(SourceLocation{}, phase.name + "/transportModel",
-                       "transportModel " + phase.transportModel() + " (phase '" + phase.name +
-                           "') is not implemented yet in the step solver; available: Newtonian");
+    if (phase.law->historySize() > 3)
+      throw std::logic_error("MaterialLaws: the history of " + phase.transportModel() +
+                             " does not fit Nodes::elasticStress");
     laws_.push_back(phase.law);
     anyNonlinear_ = anyNonlinear_ || laws_.back()->isNonlinear();
+    anyHistory_ = anyHistory_ || laws_.back()->historySize() > 0;
     maxDensity_ = std::max(maxDensity_, laws_.back()->density());
   }
 }

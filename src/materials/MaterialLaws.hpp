@@ -11,9 +11,7 @@ namespace pfem {
 
 class MaterialLaws {
  public:
-  // InputError (key path "<phase>/transportModel") for a law the step solver cannot
-  // evaluate yet: it evaluates the viscosity once per mesh, which only a law whose
-  // viscosity is a constant allows.
+  // InputError when there is no phase.
   explicit MaterialLaws(const TransportProperties& properties);
 
   std::size_t size() const { return laws_.size(); }
@@ -21,12 +19,16 @@ class MaterialLaws {
   // Index of the phase called `name`, or -1.
   int index(const std::string& name) const;
 
+  // Whether any law's viscosity depends on the state (then evaluated at every iteration).
   bool anyNonlinear() const { return anyNonlinear_; }
+  // Whether any law has history (an elastic phase): Nodes::elasticStress is then in use.
+  bool anyHistory() const { return anyHistory_; }
   double maxDensity() const { return maxDensity_; }
 
  private:
   std::vector<std::shared_ptr<const ConstitutiveLaw>> laws_;
   bool anyNonlinear_ = false;
+  bool anyHistory_ = false;
   double maxDensity_ = 0.0;
 };
 

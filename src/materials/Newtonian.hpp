@@ -16,10 +16,10 @@ class Newtonian final : public ConstitutiveLaw {
   static Newtonian read(const std::string& phase, const Dictionary& dict);
 
   const std::string& model() const override { return typeName; }
-  double viscosity(const Tensor& /*strainRate*/, double /*pressure*/, double /*dt*/,
-                   std::span<const double> /*history*/,
-                   std::span<double> /*updated*/) const override {
-    return mu_;
+  StressResponse evaluate(const Tensor& /*strainRate*/, double /*spin*/, double /*pressure*/,
+                          double /*dt*/, std::span<const double> /*history*/,
+                          std::span<double> /*updated*/) const override {
+    return {mu_};
   }
   bool isNonlinear() const override { return false; }
   double dynamicViscosity() const { return mu_; }

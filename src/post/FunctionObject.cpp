@@ -8,6 +8,7 @@
 #include "post/ImpactForce.hpp"
 #include "post/Runup.hpp"
 #include "post/SurfaceElevation.hpp"
+#include "post/VelocityProfile.hpp"
 
 namespace pfem {
 
@@ -28,7 +29,8 @@ const NameTable<Factory>& functionTypes() {
                                                  {"centreOfMass", &make<CentreOfMass>},
                                                  {"impactForce", &make<ImpactForce>},
                                                  {"runup", &make<Runup>},
-                                                 {"surfaceElevation", &make<SurfaceElevation>}});
+                                                 {"surfaceElevation", &make<SurfaceElevation>},
+                                                 {"velocityProfile", &make<VelocityProfile>}});
   return table;
 }
 

@@ -86,7 +86,7 @@ double triangleViscosity(const CaseState& state, const TransportProperties& tran
     const ConstitutiveLaw& law = *transport.materials.at(std::size_t(nodes.material[v])).law;
     history.assign(std::size_t(law.historySize()), 0.0);
     updated.assign(history.size(), 0.0);
-    eta += law.viscosity(strainRate, pressure, 0.0, history, updated) / particles;
+    eta += law.evaluate(strainRate, 0.0, pressure, 0.0, history, updated).viscosity / particles;
   }
   return eta;
 }

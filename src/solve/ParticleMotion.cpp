@@ -37,7 +37,11 @@ DomainBox ParticleMotion::defaultDomain(const CaseState& state) {
       lo = lo.cwiseMin(n.x[i]);
       hi = hi.cwiseMax(n.x[i]);
     }
-  const Vector margin = 0.25 * (hi - lo).cwiseMax(Vector::Constant(1e-12));
+  // A flat bed (or a single wall) has no height: each side grows by a quarter of the larger
+  // of its own size and a quarter of the largest one, so that the layer on it is inside.
+  const Vector size = hi - lo;
+  const double largest = std::max(size.maxCoeff(), 1e-12);
+  const Vector margin = 0.25 * size.cwiseMax(Vector::Constant(0.25 * largest));
   return {lo - margin, hi + margin};
 }
 

@@ -28,7 +28,8 @@ class ParticleMotion {
   const DomainBox& domain() const { return domain_; }
 
   // The domain when pfemSolution gives none: the walls' bounding box (the nodes' when there
-  // are no walls) grown by a quarter of its size on every side.
+  // are no walls) grown on every side by a quarter of its size there, or by a sixteenth of
+  // its largest size where that is more (a flat bed has no height of its own).
   static DomainBox defaultDomain(const CaseState& state);
 
  private:

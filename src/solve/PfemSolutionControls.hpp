@@ -20,7 +20,8 @@
 //                              // wall; more than minParticleDistance, or a particle the guard
 //                              // holds off a wall is removed at the next wall node it passes
 //   domain { min (-1 -1); max (2 2); } // particles leaving it are removed (default: the
-//                                      // walls' bounding box grown by a quarter of its size)
+//                                      // walls' bounding box grown by a quarter of its size,
+//                                      // at least a sixteenth of its largest size each side)
 //   volumeCorrection { active yes; relaxationSteps 3; }  // see solve/VolumeCorrection.hpp
 #include <optional>
 

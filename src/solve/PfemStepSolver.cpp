@@ -1,6 +1,7 @@
 #include "solve/PfemStepSolver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include "core/InputError.hpp"
 #include "fem/DofNumbering.hpp"
 #include "fem/SystemAssembler.hpp"
+#include "materials/ElementMaterial.hpp"
 #include "materials/MaterialLaws.hpp"
 #include "solve/FixedPointIteration.hpp"
 #include "solve/LinearSolver.hpp"
@@ -52,6 +54,12 @@ struct PfemStepSolver::Impl {
   fem::SystemAssembler assembler;
   bool needsAnalysis = true;
   std::vector<double> elementDensity, elementViscosity;
+  std::vector<Tensor> elementPrestress;  // per element; empty without an elastic phase
+  // Per element, for the viscosity's tangent in M (fem::addViscousTangent); empty when
+  // every law is linear.
+  std::vector<double> elementTangentSlope;
+  std::vector<Tensor> elementStrainRate;
+  std::vector<double> elementStabilizationViscosity;   // eta_e at the step's first iterate
   std::vector<double> dilationRates, elementDilation;  // per material; per element (or empty)
   std::vector<int> lawOfMaterial;                      // Nodes::material index -> law index
 
@@ -101,36 +109,171 @@ struct PfemStepSolver::Impl {
     }
   }
 
-  const ConstitutiveLaw& lawOfNode(const Nodes& nodes, int node) const {
+  // The element's particles (wall nodes carry no material) and their law indices.
+  int elementParticles(const Nodes& nodes, const Triangle& t, std::array<int, 3>& particle,
+                       std::array<int, 3>& law) const {
+    int count = 0;
+    for (int n : t) {
+      if (nodes.isWall(n)) continue;
+      particle[count] = n;
+      law[count] = lawIndexOfNode(nodes, n);
+      ++count;
+    }
+    return count;
+  }
+
+  int lawIndexOfNode(const Nodes& nodes, int node) const {
     const int material = nodes.material[node];
     if (material < 0 || material >= static_cast<int>(lawOfMaterial.size()))
       throw std::logic_error("PfemStepSolver: particle " + std::to_string(node) +
                              " has material index " + std::to_string(material) + " outside [0, " +
                              std::to_string(lawOfMaterial.size()) + ")");
-    return laws[lawOfMaterial[material]];
+    return lawOfMaterial[material];
   }
 
-  // rho_e and eta_e: averages over the element's particles (wall nodes carry no material).
+  // rho_e, the mean over the element's particles, and, for laws whose viscosity is a
+  // constant, eta_e (materials/ElementMaterial.hpp), once per mesh. The nonlinear laws are
+  // evaluated at every iteration instead (updateElementStress).
   void computeElementProperties(const Nodes& nodes, const std::vector<Triangle>& triangles) {
     elementDensity.resize(triangles.size());
     elementViscosity.resize(triangles.size());
+    elementPrestress.assign(laws.anyHistory() ? triangles.size() : 0, Tensor::Zero());
+    elementTangentSlope.assign(laws.anyNonlinear() ? triangles.size() : 0, 0.0);
+    elementStrainRate.assign(laws.anyNonlinear() ? triangles.size() : 0, Tensor::Zero());
+    elementStabilizationViscosity.assign(laws.anyNonlinear() ? triangles.size() : 0, 0.0);
+    std::array<int, 3> particle, law;
+    std::array<StressResponse, 3> response;
     for (std::size_t e = 0; e < triangles.size(); ++e) {
-      double rho = 0.0, eta = 0.0;
-      int particles = 0;
-      for (int n : triangles[e]) {
-        if (nodes.isWall(n)) continue;
-        const ConstitutiveLaw& law = lawOfNode(nodes, n);
-        rho += law.density();
-        // Constant for the laws MaterialLaws accepts: evaluated once per mesh.
-        eta += law.viscosity(Tensor::Zero(), 0.0, 0.0, {}, {});
-        ++particles;
-      }
-      if (particles == 0)
+      const int count = elementParticles(nodes, triangles[e], particle, law);
+      if (count == 0)
         throw std::logic_error("PfemStepSolver: triangle " + std::to_string(e) +
                                " has wall nodes only");
-      elementDensity[e] = rho / particles;
-      elementViscosity[e] = eta / particles;
+      double rho = 0.0;
+      for (int k = 0; k < count; ++k) {
+        rho += laws[law[k]].density();
+        if (!laws.anyNonlinear())
+          response[k] = laws[law[k]].evaluate(Tensor::Zero(), 0.0, 0.0, 0.0, {}, {});
+      }
+      elementDensity[e] = rho / count;
+      if (!laws.anyNonlinear())
+        elementViscosity[e] =
+            elementStress({law.data(), std::size_t(count)}, {response.data(), std::size_t(count)})
+                .viscosity;
     }
+  }
+
+  // The velocity and pressure of node n in the iterate y (zero where constrained).
+  Vector velocityOf(const Eigen::VectorXd& y, std::size_t n) const {
+    Vector v = Vector::Zero();
+    for (int i = 0; i < dim; ++i)
+      if (const int d = dofs.dof(n, i); d >= 0) v[i] = y[d];
+    return v;
+  }
+  double pressureOf(const Eigen::VectorXd& y, std::size_t n) const {
+    const int d = dofs.dof(n, fem::pressureComponent);
+    return d >= 0 ? y[d] : 0.0;
+  }
+
+  std::span<const double> historyOf(const Nodes& nodes, int node,
+                                    const ConstitutiveLaw& law) const {
+    if (law.historySize() == 0) return {};
+    return {nodes.elasticStress[node].data(), nodes.elasticStress[node].size()};
+  }
+
+  // The element's strain rate, spin and pressure at the iterate y on the configuration
+  // `positions` (x^n + dt u(y)); false when the element is inverted there (the assembly
+  // then reports it).
+  bool elementState(const Triangle& t, const Eigen::VectorXd& y, Tensor& strainRate, double& spin,
+                    double& pressure) const {
+    fem::ElementPositions x;
+    fem::ElementVelocities v;
+    pressure = 0.0;
+    for (int a = 0; a < fem::nodesPerElement; ++a) {
+      x[a] = positions[t[a]];
+      v[a] = velocityOf(y, t[a]);
+      pressure += pressureOf(y, t[a]);
+    }
+    pressure /= fem::nodesPerElement;
+    fem::ElementGeometry geometry;
+    if (!fem::computeGeometry(x, geometry)) return false;
+    const Tensor gradient = fem::velocityGradient(geometry, v);
+    strainRate = 0.5 * (gradient + gradient.transpose());
+    spin = 0.5 * (gradient(1, 0) - gradient(0, 1));
+    return true;
+  }
+
+  // eta_e and the prestress of every element at the iterate y, from each particle's law at
+  // the element's (D, w, p) and the particle's history at the start of the step: the
+  // viscosity update of the fixed-point map, in the same map as the geometry.
+  void updateElementStress(const Nodes& nodes, const std::vector<Triangle>& triangles, double dt,
+                           const Eigen::VectorXd& y) {
+    std::array<int, 3> particle, law;
+    std::array<StressResponse, 3> response;
+    std::array<double, 8> scratch;
+    for (std::size_t e = 0; e < triangles.size(); ++e) {
+      Tensor strainRate;
+      double spin, pressure;
+      if (!elementState(triangles[e], y, strainRate, spin, pressure)) continue;
+      const int count = elementParticles(nodes, triangles[e], particle, law);
+      for (int k = 0; k < count; ++k) {
+        const ConstitutiveLaw& l = laws[law[k]];
+        response[k] = l.evaluate(strainRate, spin, pressure, dt, historyOf(nodes, particle[k], l),
+                                 {scratch.data(), std::size_t(l.historySize())});
+      }
+      const StressResponse stress =
+          elementStress({law.data(), std::size_t(count)}, {response.data(), std::size_t(count)});
+      elementViscosity[e] = stress.viscosity;
+      if (!elementPrestress.empty()) elementPrestress[e] = stress.prestress;
+      // 4 eta'/s; where n s is below 1e-12 the term (of size eta' s) is negligible beside
+      // eta and would only risk 0 * inf.
+      const double rate = shearRate(strainRate);
+      elementStrainRate[e] = strainRate;
+      // The tangent in D's own direction, eta + s eta', kept at least a tenth of eta: the
+      // full tangent (mu + n tau_y exp(-n s), down to mu) makes the first iterations of a
+      // step that starts at rest overshoot from plug to flow and back; a tenth gave 14
+      // iterations on binghamFilm's first step where the secant (Picard) took 27, and a
+      // half or a fiftieth did worse.
+      const double limitedSlope =
+          std::max(stress.viscositySlope, -(1.0 - minTangentFraction) * stress.viscosity / rate);
+      elementTangentSlope[e] =
+          rate > 0 && rate * stress.viscosity > 1e-12 * std::abs(stress.viscositySlope)
+              ? 4.0 * limitedSlope / rate
+              : 0.0;
+    }
+  }
+
+  // The particles' history at the end of a converged step (the iterate y): each particle's
+  // law at each of its elements, weighted by the element's area.
+  void commitHistory(Nodes& nodes, const std::vector<Triangle>& triangles, double dt,
+                     const Eigen::VectorXd& y) {
+    if (!laws.anyHistory()) return;
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      Vector x = nodes.x[n];
+      for (int i = 0; i < dim; ++i)
+        if (const int d = dofs.dof(n, i); d >= 0) x[i] += dt * y[d];
+      positions[n] = x;
+    }
+    std::vector<std::array<double, 3>> sum(nodes.size(), {0.0, 0.0, 0.0});
+    std::vector<double> weight(nodes.size(), 0.0);
+    std::array<int, 3> particle, law;
+    std::array<double, 3> updated;
+    for (const Triangle& t : triangles) {
+      Tensor strainRate;
+      double spin, pressure;
+      if (!elementState(t, y, strainRate, spin, pressure)) continue;
+      const double area = triangleArea(positions[t[0]], positions[t[1]], positions[t[2]]);
+      const int count = elementParticles(nodes, t, particle, law);
+      for (int k = 0; k < count; ++k) {
+        const ConstitutiveLaw& l = laws[law[k]];
+        if (l.historySize() == 0) continue;
+        l.evaluate(strainRate, spin, pressure, dt, historyOf(nodes, particle[k], l), updated);
+        for (int c = 0; c < 3; ++c) sum[particle[k]][c] += area * updated[c];
+        weight[particle[k]] += area;
+      }
+    }
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+      if (weight[n] > 0)
+        for (int c = 0; c < 3; ++c) nodes.elasticStress[n][c] = sum[n][c] / weight[n];
   }
 
   // s_e: the mean of the rates of the element's particles' materials; empty when all are 0.
@@ -208,6 +351,7 @@ struct PfemStepSolver::Impl {
   // Chosen on damBreak columns (benchmarks/linearSolvers/README.md): the total cost is flat
   // around this value, and falls with it on finer cases, where factorizing is dearer.
   static constexpr double slowContraction = 0.3;
+  static constexpr double minTangentFraction = 0.1;
   static constexpr double dtChangeForRefactorization = 0.1;
 
   // G(y) = y + M^-1 (f(x(y)) - A(x(y)) y) with x(y) = x^n + dt u(y); M = A(x(y)) when it is
@@ -260,7 +404,14 @@ struct PfemStepSolver::Impl {
         if (const int d = dofs.dof(n, i); d >= 0) x[i] += dt * y[d];
       positions[n] = x;
     }
-    const bool factorize = factorizeNext || !haveFactorization ||
+    if (laws.anyNonlinear()) {
+      updateElementStress(nodes, assembler.elements(), dt, y);
+      if (evaluations == 0) elementStabilizationViscosity = elementViscosity;
+    }
+    // A state-dependent viscosity changes the matrix at every iterate, and its tangent is
+    // only in a fresh M: such a scene factorizes at every iteration (Newton in the
+    // viscosity, Picard in the geometry), whatever `refactorize` says.
+    const bool factorize = factorizeNext || !haveFactorization || laws.anyNonlinear() ||
                            settings.refactorize == Refactorization::everyIteration;
     // A fresh factorization needs the matrix; the chord iterations only the residual.
     const long inverted = factorize ? assembler.assemble(positions, nodes.u, elementDensity,
@@ -345,6 +496,9 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
     throw std::invalid_argument("PfemStepSolver::solve: dt must be positive, got " +
                                 std::to_string(dt));
   nodes.checkConsistent();
+  // A case meshed before its material had an elastic phase starts from zero elastic stress.
+  if (m.laws.anyHistory() && nodes.elasticStress.size() != nodes.size())
+    nodes.elasticStress.assign(nodes.size(), {0.0, 0.0, 0.0});
 
   const std::uint64_t fingerprint = connectivityFingerprint(nodes, triangles);
   if (connectivityChanged || !m.haveConnectivity) {
@@ -381,7 +535,11 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
                                            m.settings.tauFactor,
                                            m.settings.includeInertia,
                                            m.settings.midpointDivergence ? &nodes.x : nullptr,
-                                           m.elementDilation};
+                                           m.elementDilation,
+                                           m.elementPrestress,
+                                           m.elementTangentSlope,
+                                           m.elementStrainRate,
+                                           m.elementStabilizationViscosity};
   const FixedPointIteration::Map map = [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) {
     return m.evaluate(nodes, dt, parameters, y, g);
   };
@@ -430,6 +588,7 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
       const int dp = d[fem::pressureComponent];
       nodes.p[n] = dp >= 0 ? m.iterate[dp] : 0.0;
     }
+    m.commitHistory(nodes, triangles, dt, m.iterate);
     m.recordHistory(nodes, dt);
   }
   report.assemblySeconds = m.assemblySeconds;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 
 #include "core/InputError.hpp"
 #include "fem/P1Element.hpp"
@@ -336,22 +337,64 @@ TEST(PfemStepSolver, RefusesAChangedMeshAnnouncedAsUnchanged) {
                std::logic_error);
 }
 
-TEST(PfemStepSolver, RefusesMaterialsItCannotModelYet) {
+// Water over a landslide layer at rest, triangulated together: element viscosities from
+// 1e-3 Pa s (water) to mu + n (c + p tan phi) = 1e7 Pa s and more (the layer at rest), ten
+// decades in one system. The hydrostatic state of the stratified column is exact in P1
+// away from the interface (p is linear in each layer), so the steps must keep
+// p = rho_w g h_w + rho_s g h_s at the bed within 1%, and everywhere within 2% of it (the
+// elements across the interface mix the two densities over one spacing), and leave the
+// column at rest: below 1e-6 m/s, a millionth of what g gives water in a second.
+TEST(PfemStepSolver, WaterOverALandslideAtRestKeepsTheStratifiedHydrostaticPressure) {
+  LatticeTankOptions o;
+  o.columns = 8;
+  o.rows = 12;
+  o.spacing = 0.01;
+  o.tankColumns = 9;
+  o.wallRows = 14;
+  CaseState state = makeLatticeTank(o);
+  // The bottom 5 rows (up to y = 0.05, half a spacing above the fifth row) are landslide.
+  state.nodes.materialNames = {"water", "landslide"};
+  for (std::size_t n = 0; n < state.nodes.size(); ++n)
+    if (!state.nodes.isWall(n)) state.nodes.material[n] = state.nodes.x[n].y() < 0.055 ? 1 : 0;
   TransportProperties t = water();
   BinghamMohrCoulomb::Parameters landslide;
-  landslide.density = 1379;
+  landslide.density = 2000;
   landslide.viscosity = 1;
+  landslide.frictionAngleDegrees = 30;
+  landslide.cohesion = 1e4;
   landslide.regularization = 1000;
   t.materials.push_back(
       {"landslide", std::make_shared<BinghamMohrCoulomb>("landslide", landslide), std::nullopt});
-  try {
-    PfemStepSolver solver(StepSettings{}, t);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.keyPath(), "landslide/transportModel");
-    EXPECT_NE(std::string(e.what()).find("not implemented yet"), std::string::npos);
+  PfemStepSolver solver(StepSettings{}, t);
+  const double dt = 1e-3;
+  for (int step = 0; step < 5; ++step) {
+    const StepReport r = solver.solve(state.nodes, state.triangles, dt, Vector(0, -g), step == 0);
+    ASSERT_TRUE(r.converged) << r.failure;
   }
-  EXPECT_THROW(Newtonian("landslide", -1, 1), InputError);
+  // The free surface is the top row, y = 0.12; the interface halfway between rows 5 and 6.
+  const double top = 0.12, interface = 0.055;
+  const double bed = 1000 * g * (top - interface) + 2000 * g * interface;
+  double fastest = 0, worst = 0, worstAtBed = 0;
+  for (std::size_t n = 0; n < state.nodes.size(); ++n) {
+    const double y = state.nodes.x[n].y();
+    const double expected =
+        y >= interface ? 1000 * g * (top - y)
+                       : 1000 * g * (top - interface) + 2000 * g * (interface - y);
+    const double error = std::abs(state.nodes.p[n] - expected);
+    if (state.nodes.isWall(n)) {
+      // The bed's nodes under the column (the side walls' corners carry a wall-only p).
+      if (y == 0 && state.nodes.x[n].x() > 0 && state.nodes.x[n].x() < 0.09)
+        worstAtBed = std::max(worstAtBed, error);
+      continue;
+    }
+    fastest = std::max(fastest, state.nodes.u[n].norm());
+    worst = std::max(worst, error);
+  }
+  std::printf("fastest %.3g m/s; pressure error at the bed %.3g Pa, anywhere %.3g Pa, of %.4g Pa\n",
+              fastest, worstAtBed, worst, bed);
+  EXPECT_LT(worstAtBed, 0.01 * bed);
+  EXPECT_LT(worst, 0.02 * bed);
+  EXPECT_LT(fastest, 1e-6);
 }
 
 // --- system/pfemSolution: the step settings -------------------------------------------

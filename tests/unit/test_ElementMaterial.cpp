@@ -1,0 +1,42 @@
+// An element with particles of several materials takes the stress of the law held by the
+// majority of its particles, and the mean of all when none holds one.
+#include <gtest/gtest.h>
+
+#include <array>
+
+#include "materials/ElementMaterial.hpp"
+
+using namespace pfem;
+
+TEST(ElementMaterial, OneMaterialIsItsMean) {
+  const std::array<int, 3> laws{0, 0, 0};
+  const std::array<StressResponse, 3> r{StressResponse{1.0}, StressResponse{2.0},
+                                        StressResponse{6.0}};
+  EXPECT_DOUBLE_EQ(elementStress(laws, r).viscosity, 3.0);
+}
+
+TEST(ElementMaterial, TheMajorityLawTakesTheElement) {
+  Tensor prestress;
+  prestress << 1, 2, 2, -1;
+  const std::array<int, 3> laws{1, 0, 1};
+  const std::array<StressResponse, 3> r{StressResponse{1e6, prestress}, StressResponse{1e-3},
+                                        StressResponse{3e6, prestress}};
+  const StressResponse e = elementStress(laws, r);
+  EXPECT_DOUBLE_EQ(e.viscosity, 2e6);
+  EXPECT_EQ(e.prestress, prestress);
+  // Water the majority: water's viscosity, no prestress.
+  const std::array<int, 3> water{0, 1, 0};
+  const std::array<StressResponse, 3> w{StressResponse{1e-3}, StressResponse{1e6, prestress},
+                                        StressResponse{1e-3}};
+  EXPECT_EQ(elementStress(water, w).viscosity, 1e-3);
+  EXPECT_EQ(elementStress(water, w).prestress, Tensor::Zero());
+}
+
+TEST(ElementMaterial, WithoutMajorityTheMeanOfAll) {
+  // A wall node and one particle of each material.
+  const std::array<int, 2> laws{0, 1};
+  const std::array<StressResponse, 2> r{StressResponse{1.0}, StressResponse{3.0}};
+  EXPECT_DOUBLE_EQ(elementStress(laws, r).viscosity, 2.0);
+  const std::array<int, 1> one{1};
+  EXPECT_EQ(elementStress(one, std::span(r).subspan(1)).viscosity, 3.0);
+}
