@@ -228,11 +228,10 @@ struct PfemStepSolver::Impl {
       // eta and would only risk 0 * inf.
       const double rate = shearRate(strainRate);
       elementStrainRate[e] = strainRate;
-      // The tangent in D's own direction, eta + s eta', kept at least a tenth of eta: the
-      // full tangent (mu + n tau_y exp(-n s), down to mu) makes the first iterations of a
-      // step that starts at rest overshoot from plug to flow and back; a tenth gave 14
-      // iterations on binghamFilm's first step where the secant (Picard) took 27, and a
-      // half or a fiftieth did worse.
+      // The tangent in D's own direction, eta + s eta', kept at least minTangentFraction of
+      // eta: the full tangent (mu + n tau_y exp(-n s), down to mu) makes the iterations
+      // overshoot from plug to flow and back. On binghamFilm at h/10 (Anderson depth 3),
+      // 1 (Picard), 0.3, 0.1 and 0.03 took 14.2, 9.0, 14.0 and 19.4 iterations per step.
       const double limitedSlope =
           std::max(stress.viscositySlope, -(1.0 - minTangentFraction) * stress.viscosity / rate);
       elementTangentSlope[e] =
@@ -351,7 +350,7 @@ struct PfemStepSolver::Impl {
   // Chosen on damBreak columns (benchmarks/linearSolvers/README.md): the total cost is flat
   // around this value, and falls with it on finer cases, where factorizing is dearer.
   static constexpr double slowContraction = 0.3;
-  static constexpr double minTangentFraction = 0.1;
+  static constexpr double minTangentFraction = 0.3;
   static constexpr double dtChangeForRefactorization = 0.1;
 
   // G(y) = y + M^-1 (f(x(y)) - A(x(y)) y) with x(y) = x^n + dt u(y); M = A(x(y)) when it is
