@@ -25,6 +25,11 @@ DofNumbering::DofNumbering(const std::vector<NodeConstraint>& constraints,
       if (!constraints[node].isFixed(c)) dofs_[node][c] = next++;
   }
   size_ = next;
+  for (std::size_t node = 0; node < constraints.size(); ++node)
+    if (constraints[node].isRotated()) {
+      if (normals_.empty()) normals_.assign(constraints.size(), Vector::Zero());
+      normals_[node] = constraints[node].normal;
+    }
 }
 
 }  // namespace pfem::fem

@@ -7,9 +7,10 @@
 // Only nodes used by at least one triangle get unknowns. The values the constraints fix
 // (fem/WallConditions.hpp: u = 0 on a noSlip wall node, p = 0 on a free-surface particle)
 // are left out of the system (numbered -1); all of them are zero, so no lifting term is
-// needed. A slip wall (paper eq. 4) will keep its nodes' velocity unknowns, rotated to the
-// wall's (normal, tangent) frame (fem/WallNormals.hpp), with only the normal one fixed; the
-// Robin traction is then a boundary-edge term of the assembler over that patch's segments.
+// needed. A node of a slip wall (paper eq. 4) keeps its velocity unknowns rotated to the
+// wall's (normal, tangent) frame (NodeConstraint::normal), with the normal one fixed: the
+// constraint u.n = 0 is exact and the system stays square (doc/theory.md, "Boundary
+// conditions"); toUnknowns() and fromUnknowns() convert a node's velocity.
 #include <array>
 #include <vector>
 
@@ -35,9 +36,29 @@ class DofNumbering {
   int dof(std::size_t node, int component) const { return dofs_[node][component]; }
   const std::array<int, dofsPerNode>& dofs(std::size_t node) const { return dofs_[node]; }
 
+  // Whether some node's velocity unknowns are in a wall's frame.
+  bool anyRotated() const { return !normals_.empty(); }
+  // The wall normal of a rotated node (its frame is (n, t), t = (-n.y, n.x)); zero otherwise.
+  Vector normal(std::size_t node) const {
+    return normals_.empty() ? Vector::Zero() : normals_[node];
+  }
+  // A node's velocity in the frame of its unknowns ((u.n, u.t) for a rotated node, u itself
+  // otherwise), and back.
+  Vector toUnknowns(std::size_t node, const Vector& u) const {
+    if (normals_.empty() || normals_[node] == Vector::Zero()) return u;
+    const Vector& n = normals_[node];
+    return Vector(n.dot(u), n.x() * u.y() - n.y() * u.x());
+  }
+  Vector fromUnknowns(std::size_t node, const Vector& v) const {
+    if (normals_.empty() || normals_[node] == Vector::Zero()) return v;
+    const Vector& n = normals_[node];
+    return Vector(v[0] * n.x() - v[1] * n.y(), v[0] * n.y() + v[1] * n.x());
+  }
+
  private:
   std::vector<std::array<int, dofsPerNode>> dofs_;
   std::vector<char> active_;
+  std::vector<Vector> normals_;  // per node, when some node is rotated; else empty
   std::size_t activeNodes_ = 0;
   int size_ = 0;
 };

@@ -5,8 +5,55 @@
 
 namespace pfem::fem {
 
-void SystemAssembler::buildPattern(const DofNumbering& dofs,
-                                   const std::vector<Triangle>& triangles) {
+namespace {
+
+// K <- Q^T K Q and f <- Q^T f, Q block-diagonal with Q_a = [n t] for a rotated node a (its
+// velocity unknowns are (u.n, u.t)) and the identity elsewhere.
+void toNodeFrames(const std::array<Vector, nodesPerElement>& normal, ElementMatrix& K,
+                  ElementVector& f) {
+  for (int a = 0; a < nodesPerElement; ++a) {
+    const Vector& n = normal[a];
+    if (n == Vector::Zero()) continue;
+    const int i0 = localDof(a, 0), i1 = localDof(a, 1);
+    for (int c = 0; c < dofsPerElement; ++c) {
+      const double x = K(i0, c), y = K(i1, c);
+      K(i0, c) = n.x() * x + n.y() * y;
+      K(i1, c) = -n.y() * x + n.x() * y;
+    }
+    for (int r = 0; r < dofsPerElement; ++r) {
+      const double x = K(r, i0), y = K(r, i1);
+      K(r, i0) = n.x() * x + n.y() * y;
+      K(r, i1) = -n.y() * x + n.x() * y;
+    }
+    const double x = f[i0], y = f[i1];
+    f[i0] = n.x() * x + n.y() * y;
+    f[i1] = -n.y() * x + n.x() * y;
+  }
+}
+
+// The element values y in Cartesian components (from the rotated nodes' frames), or the
+// element residual rows into those frames (toFrames).
+void convertVelocities(const std::array<Vector, nodesPerElement>& normal, ElementVector& v,
+                       bool toFrames) {
+  for (int a = 0; a < nodesPerElement; ++a) {
+    const Vector& n = normal[a];
+    if (n == Vector::Zero()) continue;
+    const int i0 = localDof(a, 0), i1 = localDof(a, 1);
+    const double x = v[i0], y = v[i1];
+    if (toFrames) {
+      v[i0] = n.x() * x + n.y() * y;
+      v[i1] = -n.y() * x + n.x() * y;
+    } else {
+      v[i0] = n.x() * x - n.y() * y;
+      v[i1] = n.y() * x + n.x() * y;
+    }
+  }
+}
+
+}  // namespace
+
+void SystemAssembler::buildPattern(const DofNumbering& dofs, const std::vector<Triangle>& triangles,
+                                   const std::vector<WallFriction>& friction) {
   const std::size_t nodeCount = dofs.nodeCount();
   elements_ = triangles;
 
@@ -94,6 +141,31 @@ void SystemAssembler::buildPattern(const DofNumbering& dofs,
       }
     }
   }
+
+  // Slip walls: the frames of the elements' rotated nodes, and the friction's diagonals.
+  frames_.clear();
+  if (dofs.anyRotated())
+    for (std::size_t e = 0; e < triangles.size(); ++e) {
+      ElementFrame frame{e, {}};
+      bool rotated = false;
+      for (int a = 0; a < nodesPerElement; ++a) {
+        frame.normal[a] = dofs.normal(triangles[e][a]);
+        rotated = rotated || frame.normal[a] != Vector::Zero();
+      }
+      if (rotated) frames_.push_back(frame);
+    }
+  friction_.clear();
+  frictionNeedsIterate_ = false;
+  for (const WallFriction& wf : friction) {
+    const int dof = dofs.dof(wf.node, 1);
+    if (dof < 0 || !(wf.length > 0)) continue;
+    int slot = -1;
+    for (int k = outer[dof]; k < outer[dof + 1]; ++k)
+      if (inner[k] == dof) slot = k;
+    if (slot < 0) throw std::logic_error("SystemAssembler: no diagonal entry for a slip node");
+    friction_.push_back({dof, slot, wf.length, wf.law});
+    frictionNeedsIterate_ = frictionNeedsIterate_ || wf.law.dependsOnVelocity();
+  }
 }
 
 bool SystemAssembler::onePerElement(std::span<const double> elementDensity,
@@ -135,10 +207,13 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
                                const std::vector<Vector>& oldVelocity,
                                std::span<const double> elementDensity,
                                std::span<const double> elementViscosity,
-                               const AssemblyParameters& parameters) {
+                               const AssemblyParameters& parameters,
+                               const Eigen::VectorXd* iterate) {
   if (!onePerElement(elementDensity, elementViscosity, parameters))
     throw std::logic_error(
         "SystemAssembler::assemble: one density, viscosity (and dilation) per element");
+  if (frictionNeedsIterate_ && !iterate)
+    throw std::logic_error("SystemAssembler::assemble: slip friction with tau0 needs the iterate");
   double* values = matrix_.valuePtr();
   std::fill_n(values, matrix_.nonZeros() + 1, 0.0);
   rhs_.setZero();
@@ -151,11 +226,13 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
   ElementMatrix K;
   ElementVector f;
   ElementVelocities uOld;
+  auto frame = frames_.begin();
   for (std::size_t e = 0; e < elements_.size(); ++e) {
     if (!prepareElement(e, elements_[e], positions, oldVelocity, elementDensity[e],
                         elementViscosity[e], parameters, geometry, coefficients, uOld))
       return static_cast<long>(e);
     computeElementSystem(geometry, coefficients, parameters.bodyForce, uOld, K, f);
+    if (frame != frames_.end() && frame->element == e) toNodeFrames((frame++)->normal, K, f);
 
     const int* slot = slots_[e].data();
     const double* k = K.data();
@@ -164,6 +241,8 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
     const int* row = rows_[e].data();
     for (int r = 0; r < dofsPerElement; ++r) rhs[row[r]] += f[r];
   }
+  for (const FrictionTerm& t : friction_)
+    values[t.slot] += t.length * t.law.coefficient(iterate ? (*iterate)[t.dof] : 0.0);
   values[trashSlot_] = 0.0;
   return -1;
 }
@@ -189,16 +268,22 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
   coefficients.inertiaInStabilization = parameters.inertiaInStabilization;
   ElementVector local, elementResidual;
   ElementVelocities uOld;
+  auto frame = frames_.begin();
   for (std::size_t e = 0; e < elements_.size(); ++e) {
     if (!prepareElement(e, elements_[e], positions, oldVelocity, elementDensity[e],
                         elementViscosity[e], parameters, geometry, coefficients, uOld))
       return static_cast<long>(e);
     const int* row = rows_[e].data();
     for (int k = 0; k < dofsPerElement; ++k) local[k] = values_[row[k]];
+    const bool rotated = frame != frames_.end() && frame->element == e;
+    if (rotated) convertVelocities(frame->normal, local, false);
     computeElementResidual(geometry, coefficients, parameters.bodyForce, uOld, local,
                            elementResidual);
+    if (rotated) convertVelocities((frame++)->normal, elementResidual, true);
     for (int k = 0; k < dofsPerElement; ++k) out[row[k]] += elementResidual[k];
   }
+  for (const FrictionTerm& t : friction_)
+    out[t.dof] -= t.length * t.law.coefficient(y[t.dof]) * y[t.dof];
   r = rhs_.head(size);
   return -1;
 }

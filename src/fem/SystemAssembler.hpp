@@ -6,6 +6,12 @@
 // solvers expect) and records, for every element, the position in the value array of each of its
 // dofsPerElement^2 local entries. assemble() then only zeroes the values and adds each element
 // matrix through those positions: no triplets, no search, no allocation.
+//
+// Slip walls (doc/theory.md, "Boundary conditions"): the element system of a triangle with a
+// rotated node (DofNumbering::normal) is turned to that node's (normal, tangent) frame,
+// K <- Q^T K Q and f <- Q^T f, before it is scattered; the wall friction of each slip node
+// (fem/WallConditions.hpp, WallFriction) adds its lumped Robin term length * c(u_t) to the
+// diagonal of its tangential unknown. Neither costs anything in a scene without slip walls.
 #include <Eigen/SparseCore>
 #include <span>
 #include <vector>
@@ -32,15 +38,19 @@ class SystemAssembler {
  public:
   // Pattern of the matrix for this numbering and mesh: every pair of unknowns of two nodes
   // that share a triangle (a node with itself included).
-  void buildPattern(const DofNumbering& dofs, const std::vector<Triangle>& triangles);
+  // friction: the slip nodes' wall friction on this mesh (WallConditions::friction).
+  void buildPattern(const DofNumbering& dofs, const std::vector<Triangle>& triangles,
+                    const std::vector<WallFriction>& friction = {});
 
   // Assembles the matrix values and the right-hand side on the configuration `positions`
   // (all nodes, indexed like Nodes), with u^n = `oldVelocity` and one density and
   // viscosity per element. Returns -1, or the index of the first element whose area is not
   // positive there (inverted or degenerate: the configuration is not admissible).
+  // iterate: the current unknowns, which the friction of a slip wall with a threshold
+  // (tau0 > 0) is evaluated at (Picard: its secant coefficient); needed only then.
   long assemble(const std::vector<Vector>& positions, const std::vector<Vector>& oldVelocity,
                 std::span<const double> elementDensity, std::span<const double> elementViscosity,
-                const AssemblyParameters& parameters);
+                const AssemblyParameters& parameters, const Eigen::VectorXd* iterate = nullptr);
 
   // r = f - A y on the configuration `positions`, element by element without forming A
   // (the same arguments as assemble()). Returns like assemble().
@@ -68,6 +78,22 @@ class SystemAssembler {
   // constrained.
   std::vector<std::array<int, dofsPerElement * dofsPerElement>> slots_;
   std::vector<std::array<int, dofsPerElement>> rows_;  // equation of each local row, or size
+  // The elements with a rotated node, in element order, with each node's normal (zero: not
+  // rotated); empty without slip walls.
+  struct ElementFrame {
+    std::size_t element;
+    std::array<Vector, nodesPerElement> normal;
+  };
+  std::vector<ElementFrame> frames_;
+  // The lumped wall friction: the tangential unknown, its diagonal slot, length and law.
+  struct FrictionTerm {
+    int dof;
+    int slot;
+    double length;
+    SlipLaw law;
+  };
+  std::vector<FrictionTerm> friction_;
+  bool frictionNeedsIterate_ = false;
 };
 
 }  // namespace pfem::fem

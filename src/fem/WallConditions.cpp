@@ -1,19 +1,39 @@
 #include "fem/WallConditions.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
 #include "io/NameTable.hpp"
 
 namespace pfem::fem {
 
 namespace {
 
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
 using Reader = std::shared_ptr<const WallCondition> (*)(const Dictionary&);
 
 const NameTable<Reader>& wallTypes() {
   static const NameTable<Reader> table(
       "type",
-      {{NoSlip::typeName, [](const Dictionary& dict) -> std::shared_ptr<const WallCondition> {
+      {{NoSlip::typeName,
+        [](const Dictionary& dict) -> std::shared_ptr<const WallCondition> {
           dict.checkKeys({"type"});
           return std::make_shared<NoSlip>();
+        }},
+       {Slip::typeName,
+        [](const Dictionary& dict) -> std::shared_ptr<const WallCondition> {
+          return std::make_shared<Slip>(Slip::read(dict));
+        }},
+       {FreeSlip::typeName, [](const Dictionary& dict) -> std::shared_ptr<const WallCondition> {
+          dict.checkKeys({"type"});
+          return std::make_shared<FreeSlip>();
         }}});
   return table;
 }
@@ -23,21 +43,76 @@ const std::shared_ptr<const WallCondition>& noSlip() {
   return condition;
 }
 
+// The constraint of a node whose normal velocity is held and tangential one free.
+NodeConstraint slipConstraint(const Vector& normal, bool corner) {
+  if (corner || normal == Vector::Zero()) return {NodeConstraint::velocity};
+  return {NodeConstraint::normalVelocity, normal};
+}
+
+std::pair<std::int64_t, std::int64_t> ordered(std::int64_t a, std::int64_t b) {
+  return a < b ? std::pair(a, b) : std::pair(b, a);
+}
+
 }  // namespace
+
+double SlipLaw::coefficient(double tangentialVelocity) const {
+  if (!(tau0 > 0.0)) return inverseBeta;
+  return inverseBeta + tau0 / std::max(std::abs(tangentialVelocity), stickVelocity);
+}
+
+NodeConstraint FreeSlip::constraint(const Vector& normal, bool corner) const {
+  return slipConstraint(normal, corner);
+}
+
+Slip::Slip(double beta, double tau0, double stickVelocity)
+    : beta_(beta), law_{beta > 0 ? 1.0 / beta : 0.0, tau0, stickVelocity} {}
+
+Slip Slip::read(const Dictionary& dict) {
+  dict.checkKeys({"type", "beta", "tau0", "stickVelocity"});
+  const double beta = dict.getDimensioned("beta", dimensions::slipCoefficient);
+  if (!(beta >= 0.0) || !std::isfinite(beta))
+    dict.error("beta", "the slip coefficient beta must be >= 0 [m/(Pa s)] (0: noSlip), found " +
+                           number(beta));
+  const double tau0 = dict.getDimensionedOrDefault("tau0", dimensions::pressure, 0.0);
+  if (!(tau0 >= 0.0) || !std::isfinite(tau0))
+    dict.error("tau0", "the threshold stress tau0 must be >= 0 [Pa], found " + number(tau0));
+  const double stick =
+      dict.getDimensionedOrDefault("stickVelocity", dimensions::velocity, defaultStickVelocity);
+  if (!(stick > 0.0) || !std::isfinite(stick))
+    dict.error("stickVelocity", "the stick velocity must be > 0 [m/s], found " + number(stick));
+  return Slip(beta, tau0, stick);
+}
+
+NodeConstraint Slip::constraint(const Vector& normal, bool corner) const {
+  if (!(beta_ > 0)) return {NodeConstraint::velocity};  // beta = 0: no slip
+  return slipConstraint(normal, corner);
+}
 
 WallConditions::WallConditions(const std::vector<std::string>& patchNames)
     : conditions_(patchNames.size(), noSlip()) {}
 
-WallConditions WallConditions::read(const Dictionary* dict,
-                                    const std::vector<std::string>& patchNames) {
+WallConditions WallConditions::read(const Dictionary* dict, const CaseState& state) {
+  const std::vector<std::string>& patchNames = state.nodes.patchNames;
   WallConditions conditions(patchNames);
   if (!dict) return conditions;
   std::vector<std::string> allowed{"FoamFile"};
   allowed.insert(allowed.end(), patchNames.begin(), patchNames.end());
   dict->checkKeys(allowed);
   for (std::size_t patch = 0; patch < patchNames.size(); ++patch)
-    if (const Dictionary* entry = dict->findDict(patchNames[patch]))
-      conditions.conditions_[patch] = wallTypes().select(*entry, "type")(*entry);
+    if (const Entry* entry = dict->findEntry(patchNames[patch])) {
+      const Dictionary& condition = entry->dict();
+      conditions.conditions_[patch] = wallTypes().select(condition, "type")(condition);
+      if (conditions.conditions_[patch]->type() != NoSlip::typeName) conditions.anySlip_ = true;
+    }
+  if (!conditions.anySlip_) return conditions;
+
+  conditions.normals_ = WallNormals(state);
+  const Nodes& nodes = state.nodes;
+  for (const Segment& s : state.wallSegments) {
+    const int patch = nodes.patch[s[0]];
+    if (patch == nodes.patch[s[1]] && conditions[patch].friction())
+      conditions.frictionSegments_.insert(ordered(nodes.id[s[0]], nodes.id[s[1]]));
+  }
   return conditions;
 }
 
@@ -46,17 +121,69 @@ const WallCondition& WallConditions::operator[](int patch) const {
                                                                     : *noSlip();
 }
 
-std::vector<NodeConstraint> WallConditions::constraints(const Nodes& nodes,
-                                                        const std::vector<Vector>& normals) const {
+std::vector<NodeConstraint> WallConditions::constraints(const Nodes& nodes) const {
   std::vector<NodeConstraint> result(nodes.size());
   for (std::size_t n = 0; n < nodes.size(); ++n) {
-    if (nodes.isWall(n))
-      result[n] =
-          (*this)[nodes.patch[n]].constraint(normals.empty() ? Vector::Zero().eval() : normals[n]);
-    else if (nodes.flags[n] & NodeFlag::freeSurface)
+    if (nodes.isWall(n)) {
+      const WallCondition& condition = (*this)[nodes.patch[n]];
+      result[n] = anySlip_ ? condition.constraint(normals_.normal(nodes.id[n]),
+                                                  normals_.isCorner(nodes.id[n]))
+                           : condition.constraint(Vector::Zero(), true);
+    } else if (nodes.flags[n] & NodeFlag::freeSurface) {
       result[n].fixed = NodeConstraint::pressure;  // traction-free surface
+    }
   }
   return result;
+}
+
+std::vector<WallFriction> WallConditions::friction(
+    const Nodes& nodes, const std::vector<Triangle>& triangles,
+    const std::vector<NodeConstraint>& constraints) const {
+  if (frictionSegments_.empty()) return {};
+  std::map<int, WallFriction> byNode;
+  for (const Triangle& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (!nodes.isWall(a) || !nodes.isWall(b) ||
+          !frictionSegments_.contains(ordered(nodes.id[a], nodes.id[b])))
+        continue;
+      const double half = 0.5 * (nodes.x[b] - nodes.x[a]).norm();
+      for (int end : {a, b}) {
+        if (!constraints[end].isRotated()) continue;  // a corner: held
+        const SlipLaw* law = (*this)[nodes.patch[end]].friction();
+        if (!law) continue;
+        WallFriction& f = byNode[end];
+        f.node = end;
+        f.length += half;
+        f.law = *law;
+      }
+    }
+  std::vector<WallFriction> result;
+  result.reserve(byNode.size());
+  for (const auto& [node, f] : byNode) result.push_back(f);
+  return result;
+}
+
+void WallConditions::startArrivingSlipNodes(Nodes& nodes, const std::vector<Triangle>& triangles,
+                                            const std::vector<NodeConstraint>& constraints) const {
+  if (!anySlip_) return;
+  std::map<int, std::pair<Vector, int>> sums;  // node -> (sum of particle velocities, count)
+  for (const Triangle& t : triangles)
+    for (int a : t) {
+      if (!constraints[a].isRotated() || nodes.u[a] != Vector::Zero()) continue;
+      auto& [sum, count] = sums.try_emplace(a, Vector::Zero(), 0).first->second;
+      for (int b : t)
+        if (!nodes.isWall(b)) {
+          sum += nodes.u[b];
+          ++count;
+        }
+    }
+  for (const auto& [node, sum] : sums) {
+    if (sum.second == 0) continue;
+    const Vector& n = constraints[node].normal;
+    const Vector tangent(-n.y(), n.x());
+    nodes.u[node] = tangent.dot(sum.first / sum.second) * tangent;
+  }
 }
 
 }  // namespace pfem::fem

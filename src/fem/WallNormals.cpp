@@ -1,5 +1,9 @@
 #include "fem/WallNormals.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 namespace pfem::fem {
 
 WallNormals::WallNormals(const CaseState& state) {
@@ -10,21 +14,32 @@ WallNormals::WallNormals(const CaseState& state) {
     if (!(length > 0)) continue;
     const Vector left(-along.y() / length, along.x() / length);
     for (int end : s) {
-      auto [it, added] = normals_.try_emplace(nodes.id[end], Vector::Zero());
-      it->second += left;
+      NodeNormal& n = normals_[nodes.id[end]];
+      n.sum += left;
+      for (const Vector& other : n.segments) n.minCosine = std::min(n.minCosine, other.dot(left));
+      n.segments.push_back(left);
     }
   }
   // At a corner the mean of the two sides; where they cancel (a wall folded back on
   // itself) no normal.
   for (auto& [id, n] : normals_) {
-    const double norm = n.norm();
-    n = norm > 1e-12 ? Vector(n / norm) : Vector::Zero();
+    const double norm = n.sum.norm();
+    n.sum = norm > 1e-12 ? Vector(n.sum / norm) : Vector::Zero();
+    n.segments.clear();
+    n.segments.shrink_to_fit();
   }
 }
 
 Vector WallNormals::normal(std::int64_t nodeId) const {
   const auto it = normals_.find(nodeId);
-  return it == normals_.end() ? Vector::Zero() : it->second;
+  return it == normals_.end() ? Vector::Zero() : it->second.sum;
+}
+
+bool WallNormals::isCorner(std::int64_t nodeId) const {
+  static const double cosine = std::cos(cornerAngleDegrees * std::numbers::pi / 180.0);
+  const auto it = normals_.find(nodeId);
+  return it != normals_.end() &&
+         (it->second.minCosine < cosine || it->second.sum == Vector::Zero());
 }
 
 std::vector<Vector> WallNormals::ofNodes(const Nodes& nodes) const {

@@ -7,6 +7,11 @@
 // Kept by node id, so that reordering and removing particles do not touch it. For the
 // wall conditions (a slip wall constrains the normal velocity), the particle motion and the
 // force on a patch alike.
+//
+// A node where the walls turn by more than cornerAngle (the normals of two of its segments
+// differ by more than that, e.g. a tank's bottom corner) is a corner: no one tangent
+// direction exists there, and a slip wall holds the whole velocity of such a node
+// (doc/theory.md, "Boundary conditions").
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -17,17 +22,27 @@ namespace pfem::fem {
 
 class WallNormals {
  public:
+  static constexpr double cornerAngleDegrees = 30.0;
+
   WallNormals() = default;
   // From state.wallSegments and the wall nodes' positions.
   explicit WallNormals(const CaseState& state);
 
   // The normal of the wall node with persistent id `nodeId`; zero for a node on no segment.
   Vector normal(std::int64_t nodeId) const;
+  // Whether the walls turn at the node by more than cornerAngleDegrees (or fold back on
+  // themselves, where the normal is zero).
+  bool isCorner(std::int64_t nodeId) const;
   // Per node of `nodes` (zero for particles), for WallConditions::constraints.
   std::vector<Vector> ofNodes(const Nodes& nodes) const;
 
  private:
-  std::unordered_map<std::int64_t, Vector> normals_;
+  struct NodeNormal {
+    Vector sum = Vector::Zero();   // of the segments' unit normals, then normalized
+    double minCosine = 1.0;        // between the normals of two segments at the node
+    std::vector<Vector> segments;  // the unit normals of the segments at the node
+  };
+  std::unordered_map<std::int64_t, NodeNormal> normals_;
 };
 
 }  // namespace pfem::fem

@@ -153,10 +153,12 @@ struct PfemStepSolver::Impl {
     }
   }
 
-  void setConnectivity(const Nodes& nodes, const std::vector<Triangle>& triangles) {
+  void setConnectivity(Nodes& nodes, const std::vector<Triangle>& triangles) {
     mapMaterials(nodes);
-    dofs = fem::DofNumbering(wallConditions.constraints(nodes), triangles);
-    assembler.buildPattern(dofs, triangles);
+    const std::vector<fem::NodeConstraint> constraints = wallConditions.constraints(nodes);
+    dofs = fem::DofNumbering(constraints, triangles);
+    assembler.buildPattern(dofs, triangles, wallConditions.friction(nodes, triangles, constraints));
+    wallConditions.startArrivingSlipNodes(nodes, triangles, constraints);
     computeElementProperties(nodes, triangles);
     needsAnalysis = true;
     haveFactorization = false;
@@ -223,12 +225,14 @@ struct PfemStepSolver::Impl {
     for (std::size_t n = 0; n < nodes.size(); ++n) {
       const std::size_t k = n;
       const auto& d = dofs.dofs(n);
-      if (nodes.u[n] == history.velocity[k])
+      if (nodes.u[n] == history.velocity[k]) {
+        const Vector change = dofs.toUnknowns(n, history.velocityChange[k]);
         for (int i = 0; i < dim; ++i)
           if (d[i] >= 0) {
-            iterate[d[i]] += ratio * history.velocityChange[k][i];
+            iterate[d[i]] += ratio * change[i];
             changed = true;
           }
+      }
       const int dp = d[fem::pressureComponent];
       if (dp >= 0 && nodes.p[n] == history.pressure[k]) {
         iterate[dp] += ratio * history.pressureChange[k];
@@ -256,15 +260,16 @@ struct PfemStepSolver::Impl {
     const Clock::time_point start = Clock::now();
     for (std::size_t n = 0; n < nodes.size(); ++n) {
       Vector x = nodes.x[n];
-      for (int i = 0; i < dim; ++i)
-        if (const int d = dofs.dof(n, i); d >= 0) x[i] += dt * y[d];
+      if (!nodes.isWall(n))  // a slip wall node has velocity unknowns but stays in place
+        for (int i = 0; i < dim; ++i)
+          if (const int d = dofs.dof(n, i); d >= 0) x[i] += dt * y[d];
       positions[n] = x;
     }
     const bool factorize = factorizeNext || !haveFactorization ||
                            settings.refactorize == Refactorization::everyIteration;
     // A fresh factorization needs the matrix; the chord iterations only the residual.
     const long inverted = factorize ? assembler.assemble(positions, nodes.u, elementDensity,
-                                                         elementViscosity, parameters)
+                                                         elementViscosity, parameters, &y)
                                     : assembler.residual(positions, nodes.u, elementDensity,
                                                          elementViscosity, parameters, y, residual);
     const Clock::time_point assembled = Clock::now();
@@ -365,8 +370,9 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
   m.iterate.resize(m.dofs.size());
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     const auto& d = m.dofs.dofs(n);
+    const Vector u = m.dofs.toUnknowns(n, nodes.u[n]);  // a slip wall node's in its wall frame
     for (int i = 0; i < dim; ++i)
-      if (d[i] >= 0) m.iterate[d[i]] = nodes.u[n][i];
+      if (d[i] >= 0) m.iterate[d[i]] = u[i];
     if (d[fem::pressureComponent] >= 0) m.iterate[d[fem::pressureComponent]] = nodes.p[n];
   }
   m.startVelocity = nodes.u;
@@ -426,7 +432,11 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
         continue;
       }
       const auto& d = m.dofs.dofs(n);
-      for (int i = 0; i < dim; ++i) nodes.u[n][i] = d[i] >= 0 ? m.iterate[d[i]] : 0.0;
+      // u = 0 at a noSlip wall node; a slip wall node keeps its fluid velocity (it does not
+      // move: the particle motion moves particles only).
+      Vector u;
+      for (int i = 0; i < dim; ++i) u[i] = d[i] >= 0 ? m.iterate[d[i]] : 0.0;
+      nodes.u[n] = m.dofs.fromUnknowns(n, u);
       const int dp = d[fem::pressureComponent];
       nodes.p[n] = dp >= 0 ? m.iterate[dp] : 0.0;
     }

@@ -46,9 +46,13 @@ class PfemStepSolver {
   // `nodes` hold x^n, u^n and p^n (the initial guess of the pressure), and the flags the
   // mesher set for `triangles` (counter-clockwise). On success writes u^{n+1} and p^{n+1}
   // into nodes.u and nodes.p (not x: the caller moves the particles); particles in no
-  // triangle move ballistically (u += dt b, p = 0); wall nodes get u = 0 (and p = 0 when
-  // in no triangle). On failure (no convergence, an inverted element, a singular matrix)
-  // leaves `nodes` unchanged and says why, so that the caller can retry with a shorter dt.
+  // triangle move ballistically (u += dt b, p = 0); noSlip wall nodes get u = 0, slip
+  // wall nodes the fluid's tangential velocity there (they do not move), and wall nodes in
+  // no triangle u = 0 and p = 0. After a change of connectivity, a slip wall node that the
+  // mesh has just reached takes the velocity of the fluid arriving there as its u^n
+  // (fem::WallConditions::startArrivingSlipNodes), also when the step then fails. On failure (no
+  // convergence, an inverted element, a singular matrix) leaves `nodes` unchanged and says why, so
+  // that the caller can retry with a shorter dt.
   //
   // connectivityChanged: true after a remesh (or any change of triangles, node count or
   // wall/free-surface flags): new numbering, sparse pattern and symbolic analysis. False

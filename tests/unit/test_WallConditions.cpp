@@ -57,10 +57,12 @@ TEST(WallConditions, NoSlipFixesTheVelocityAndTheFreeSurfaceThePressure) {
 
 TEST(WallConditions, ReadFromTheCaseWithDidYouMean) {
   const std::vector<std::string> patches{"tank", "lid"};
+  CaseState s = tank();
+  s.nodes.patchNames = patches;
   const Dictionary good = Dictionary::fromString("tank { type noSlip; }", "wallConditions");
-  EXPECT_EQ(WallConditions::read(&good, patches)[0].type(), "noSlip");
-  EXPECT_EQ(WallConditions::read(&good, patches)[1].type(), "noSlip");  // not named: noSlip
-  EXPECT_EQ(WallConditions::read(nullptr, patches)[0].type(), "noSlip");
+  EXPECT_EQ(WallConditions::read(&good, s)[0].type(), "noSlip");
+  EXPECT_EQ(WallConditions::read(&good, s)[1].type(), "noSlip");  // not named: noSlip
+  EXPECT_EQ(WallConditions::read(nullptr, s)[0].type(), "noSlip");
   struct Case {
     std::string text, keyPath, says;
   };
@@ -70,7 +72,7 @@ TEST(WallConditions, ReadFromTheCaseWithDidYouMean) {
                          {"tank { type noSlip; beta 1; }", "tank/beta", "unknown key"}}) {
     try {
       const Dictionary dict = Dictionary::fromString(c.text, "wallConditions");
-      WallConditions::read(&dict, patches);
+      WallConditions::read(&dict, s);
       ADD_FAILURE() << "no InputError for " << c.text;
     } catch (const InputError& e) {
       EXPECT_EQ(e.keyPath(), c.keyPath) << e.what();

@@ -47,13 +47,13 @@ void checkMaterials(const CaseState& state, const TransportProperties& transport
   }
 }
 
-// constant/wallConditions when the case has one; otherwise every wall is noSlip.
-fem::WallConditions readWallConditions(const fs::path& caseDir,
-                                       const std::vector<std::string>& patchNames) {
+// constant/wallConditions when the case has one; otherwise every wall is noSlip. The
+// walls of `state` (they never move) give the slip walls their normals and segments.
+fem::WallConditions readWallConditions(const fs::path& caseDir, const CaseState& state) {
   const fs::path file = caseDir / "constant" / "wallConditions";
-  if (!fs::exists(file)) return fem::WallConditions(patchNames);
+  if (!fs::exists(file)) return fem::WallConditions(state.nodes.patchNames);
   const Dictionary dict = Dictionary::fromFile(file);
-  return fem::WallConditions::read(&dict, patchNames);
+  return fem::WallConditions::read(&dict, state);
 }
 
 // The time folders and the post-processing files: each write saves the restart state of
@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
     const fs::path startFolder = startTimeFolder(caseDir, control);
     CaseState state = readTimeFolder(startFolder);
     checkMaterials(state, transport, startFolder);
-    const fem::WallConditions walls = readWallConditions(caseDir, state.nodes.patchNames);
+    const fem::WallConditions walls = readWallConditions(caseDir, state);
     const std::string startName = startFolder.filename().string();
     const std::int64_t startIndex = state.timeIndex;
     if (!control.running(state.time))
