@@ -53,7 +53,7 @@ void convertVelocities(const std::array<Vector, nodesPerElement>& normal, Elemen
 }  // namespace
 
 void SystemAssembler::buildPattern(const DofNumbering& dofs, const std::vector<Triangle>& triangles,
-                                   const std::vector<WallFriction>& friction) {
+                                   const SlipBoundary& slip) {
   const std::size_t nodeCount = dofs.nodeCount();
   elements_ = triangles;
 
@@ -154,18 +154,36 @@ void SystemAssembler::buildPattern(const DofNumbering& dofs, const std::vector<T
       }
       if (rotated) frames_.push_back(frame);
     }
+  auto slotOf = [&](int row, int column) {
+    for (int k = outer[column]; k < outer[column + 1]; ++k)
+      if (inner[k] == row) return k;
+    throw std::logic_error("SystemAssembler: no entry for a slip wall term in the pattern");
+  };
   friction_.clear();
   frictionNeedsIterate_ = false;
-  for (const WallFriction& wf : friction) {
+  for (const WallFriction& wf : slip.friction) {
     const int dof = dofs.dof(wf.node, 1);
     if (dof < 0 || !(wf.length > 0)) continue;
-    int slot = -1;
-    for (int k = outer[dof]; k < outer[dof + 1]; ++k)
-      if (inner[k] == dof) slot = k;
-    if (slot < 0) throw std::logic_error("SystemAssembler: no diagonal entry for a slip node");
-    friction_.push_back({dof, slot, wf.length, wf.law});
+    friction_.push_back({dof, slotOf(dof, dof), wf.length, wf.law});
     frictionNeedsIterate_ = frictionNeedsIterate_ || wf.law.dependsOnVelocity();
   }
+  // -∫ p div w = ∫ ∇p·w - ∮ p w·n_out: on a wall segment the term ∮ p N_a (t_a·n_out) ds is
+  // added back, with ∫ N_a N_b ds = L/3 (a = b) or L/6, n_out = -edge.normal.
+  wallPressure_.clear();
+  for (const WallEdge& edge : slip.edges)
+    for (int a : {edge.a, edge.b}) {
+      const Vector n = dofs.normal(a);
+      const int velocity = dofs.dof(a, 1);
+      if (n == Vector::Zero() || velocity < 0) continue;
+      const double tn = Vector(-n.y(), n.x()).dot(edge.normal);
+      for (int b : {edge.a, edge.b}) {
+        const int pressure = dofs.dof(b, pressureComponent);
+        if (pressure < 0) continue;
+        const double value = -tn * edge.length * (a == b ? 1.0 / 3.0 : 1.0 / 6.0);
+        wallPressure_.push_back(
+            {velocity, pressure, slotOf(velocity, pressure), slotOf(pressure, velocity), value});
+      }
+    }
 }
 
 bool SystemAssembler::onePerElement(std::span<const double> elementDensity,
@@ -243,6 +261,10 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
   }
   for (const FrictionTerm& t : friction_)
     values[t.slot] += t.length * t.law.coefficient(iterate ? (*iterate)[t.dof] : 0.0);
+  for (const WallPressureTerm& t : wallPressure_) {
+    values[t.momentumSlot] += t.value;
+    values[t.continuitySlot] += t.value;
+  }
   values[trashSlot_] = 0.0;
   return -1;
 }
@@ -284,6 +306,10 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
   }
   for (const FrictionTerm& t : friction_)
     out[t.dof] -= t.length * t.law.coefficient(y[t.dof]) * y[t.dof];
+  for (const WallPressureTerm& t : wallPressure_) {
+    out[t.velocityDof] -= t.value * y[t.pressureDof];
+    out[t.pressureDof] -= t.value * y[t.velocityDof];
+  }
   r = rhs_.head(size);
   return -1;
 }

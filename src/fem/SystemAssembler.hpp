@@ -11,7 +11,10 @@
 // rotated node (DofNumbering::normal) is turned to that node's (normal, tangent) frame,
 // K <- Q^T K Q and f <- Q^T f, before it is scattered; the wall friction of each slip node
 // (fem/WallConditions.hpp, WallFriction) adds its lumped Robin term length * c(u_t) to the
-// diagonal of its tangential unknown. Neither costs anything in a scene without slip walls.
+// diagonal of its tangential unknown; and on each wetted wall segment at a slip node the
+// pressure's wall term is taken in the gradient form (WallEdge, symmetric in the momentum
+// and continuity rows), so that the kink of a polygonal wall between two normals does not
+// push the fluid along it. None costs anything in a scene without slip walls.
 #include <Eigen/SparseCore>
 #include <span>
 #include <vector>
@@ -38,9 +41,9 @@ class SystemAssembler {
  public:
   // Pattern of the matrix for this numbering and mesh: every pair of unknowns of two nodes
   // that share a triangle (a node with itself included).
-  // friction: the slip nodes' wall friction on this mesh (WallConditions::friction).
+  // slip: what the slip walls add on this mesh (WallConditions::slipBoundary).
   void buildPattern(const DofNumbering& dofs, const std::vector<Triangle>& triangles,
-                    const std::vector<WallFriction>& friction = {});
+                    const SlipBoundary& slip = {});
 
   // Assembles the matrix values and the right-hand side on the configuration `positions`
   // (all nodes, indexed like Nodes), with u^n = `oldVelocity` and one density and
@@ -93,6 +96,14 @@ class SystemAssembler {
     SlipLaw law;
   };
   std::vector<FrictionTerm> friction_;
+  // The pressure's wall term: a constant added at two slots (momentum row of a slip node's
+  // tangential unknown, pressure column; and its transpose).
+  struct WallPressureTerm {
+    int velocityDof, pressureDof;
+    int momentumSlot, continuitySlot;
+    double value;
+  };
+  std::vector<WallPressureTerm> wallPressure_;
   bool frictionNeedsIterate_ = false;
 };
 

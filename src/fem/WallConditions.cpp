@@ -109,6 +109,7 @@ WallConditions WallConditions::read(const Dictionary* dict, const CaseState& sta
   conditions.normals_ = WallNormals(state);
   const Nodes& nodes = state.nodes;
   for (const Segment& s : state.wallSegments) {
+    conditions.segments_.insert(ordered(nodes.id[s[0]], nodes.id[s[1]]));
     const int patch = nodes.patch[s[0]];
     if (patch == nodes.patch[s[1]] && conditions[patch].friction())
       conditions.frictionSegments_.insert(ordered(nodes.id[s[0]], nodes.id[s[1]]));
@@ -136,32 +137,39 @@ std::vector<NodeConstraint> WallConditions::constraints(const Nodes& nodes) cons
   return result;
 }
 
-std::vector<WallFriction> WallConditions::friction(
-    const Nodes& nodes, const std::vector<Triangle>& triangles,
-    const std::vector<NodeConstraint>& constraints) const {
-  if (frictionSegments_.empty()) return {};
+SlipBoundary WallConditions::slipBoundary(const Nodes& nodes,
+                                          const std::vector<Triangle>& triangles,
+                                          const std::vector<NodeConstraint>& constraints) const {
+  SlipBoundary boundary;
+  if (!anySlip_) return boundary;
   std::map<int, WallFriction> byNode;
   for (const Triangle& t : triangles)
     for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
+      const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
       if (!nodes.isWall(a) || !nodes.isWall(b) ||
-          !frictionSegments_.contains(ordered(nodes.id[a], nodes.id[b])))
+          (!constraints[a].isRotated() && !constraints[b].isRotated()))
         continue;
-      const double half = 0.5 * (nodes.x[b] - nodes.x[a]).norm();
+      const auto segment = ordered(nodes.id[a], nodes.id[b]);
+      if (!segments_.contains(segment)) continue;
+      const Vector along = nodes.x[b] - nodes.x[a];
+      const double length = along.norm();
+      Vector normal(-along.y() / length, along.x() / length);
+      if (normal.dot(nodes.x[c] - nodes.x[a]) < 0) normal = -normal;
+      boundary.edges.push_back({a, b, length, normal});
+      if (!frictionSegments_.contains(segment)) continue;
       for (int end : {a, b}) {
         if (!constraints[end].isRotated()) continue;  // a corner: held
         const SlipLaw* law = (*this)[nodes.patch[end]].friction();
         if (!law) continue;
         WallFriction& f = byNode[end];
         f.node = end;
-        f.length += half;
+        f.length += 0.5 * length;
         f.law = *law;
       }
     }
-  std::vector<WallFriction> result;
-  result.reserve(byNode.size());
-  for (const auto& [node, f] : byNode) result.push_back(f);
-  return result;
+  boundary.friction.reserve(byNode.size());
+  for (const auto& [node, f] : byNode) boundary.friction.push_back(f);
+  return boundary;
 }
 
 void WallConditions::startArrivingSlipNodes(Nodes& nodes, const std::vector<Triangle>& triangles,

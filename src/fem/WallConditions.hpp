@@ -66,6 +66,22 @@ struct WallFriction {
   SlipLaw law;
 };
 
+// A wetted wall segment (an edge of a triangle that is a wall segment) with a slip node at
+// an end: its ends, length and unit normal into the fluid (towards the triangle's third
+// node), for the assembler's wall term of the pressure (SystemAssembler).
+struct WallEdge {
+  int a = -1, b = -1;
+  double length = 0.0;
+  Vector normal = Vector::Zero();
+};
+
+// What a slip wall adds to the system on the current mesh.
+struct SlipBoundary {
+  std::vector<WallFriction> friction;  // sorted by node
+  std::vector<WallEdge> edges;         // in triangle order
+  bool empty() const { return friction.empty() && edges.empty(); }
+};
+
 class WallCondition {
  public:
   virtual ~WallCondition() = default;
@@ -135,11 +151,12 @@ class WallConditions {
   // none.
   std::vector<NodeConstraint> constraints(const Nodes& nodes) const;
 
-  // The friction of the slip nodes of `constraints` on the mesh `triangles`: for each wall
-  // segment of a slip patch (both ends on it) that is an edge of a triangle, half its
-  // length to each end. Sorted by node; empty without slip patches.
-  std::vector<WallFriction> friction(const Nodes& nodes, const std::vector<Triangle>& triangles,
-                                     const std::vector<NodeConstraint>& constraints) const;
+  // What the slip nodes of `constraints` add on the mesh `triangles`: the friction (for
+  // each wall segment of a slip patch, both ends on it, that is an edge of a triangle,
+  // half its length to each end) and the wetted wall edges at slip nodes. Empty without
+  // slip patches.
+  SlipBoundary slipBoundary(const Nodes& nodes, const std::vector<Triangle>& triangles,
+                            const std::vector<NodeConstraint>& constraints) const;
 
   // A slip wall node that the mesh has just reached carries u = 0 (a dry wall node is at
   // rest), which is not the velocity of the fluid arriving there: such a node (rotated in
@@ -154,8 +171,9 @@ class WallConditions {
   std::vector<std::shared_ptr<const WallCondition>> conditions_;
   bool anySlip_ = false;
   WallNormals normals_;
-  // The wall segments of patches with friction, by the ids of their ends (smaller first).
-  std::set<std::pair<std::int64_t, std::int64_t>> frictionSegments_;
+  // The wall segments, and those of patches with friction, by the ids of their ends
+  // (smaller first); filled only when some patch slips.
+  std::set<std::pair<std::int64_t, std::int64_t>> segments_, frictionSegments_;
 };
 
 }  // namespace pfem::fem

@@ -157,7 +157,8 @@ struct PfemStepSolver::Impl {
     mapMaterials(nodes);
     const std::vector<fem::NodeConstraint> constraints = wallConditions.constraints(nodes);
     dofs = fem::DofNumbering(constraints, triangles);
-    assembler.buildPattern(dofs, triangles, wallConditions.friction(nodes, triangles, constraints));
+    assembler.buildPattern(dofs, triangles,
+                           wallConditions.slipBoundary(nodes, triangles, constraints));
     wallConditions.startArrivingSlipNodes(nodes, triangles, constraints);
     computeElementProperties(nodes, triangles);
     needsAnalysis = true;

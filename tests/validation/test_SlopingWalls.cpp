@@ -112,8 +112,12 @@ Geometry rotatedTank(double degrees) {
   return geometry;
 }
 
-void expectStillWater(const Geometry& geometry, const std::string& tag) {
+// wallConditions: the text of constant/wallConditions (none: every wall noSlip).
+void expectStillWater(const Geometry& geometry, const std::string& tag,
+                      const std::string& wallConditions = "") {
   CaseRunner c("slopingTank", tag);
+  if (!wallConditions.empty())
+    CaseRunner::write(c.dir() / "constant/wallConditions", wallConditions);
   const double depth = geometry.depth;
   std::string walls;
   for (const auto& [name, line] : geometry.walls)
@@ -225,6 +229,19 @@ TEST(SlopingWalls, StillWaterBesideA75DegreeBank) { expectStillWater(bank(75), "
 TEST(SlopingWalls, StillWaterInACircularBowl) { expectStillWater(bowl(), "bowl"); }
 TEST(SlopingWalls, StillWaterInATankRotated10Degrees) {
   expectStillWater(rotatedTank(10), "rotated");
+}
+// The same with slip walls (doc/theory.md, "Boundary conditions"): water at rest presses
+// only normally on its walls, so u.n = 0 with a free or frictional tangential velocity
+// leaves the hydrostatic state exact, on straight, sloping and curved walls alike.
+TEST(SlopingWalls, StillWaterBesideA45DegreeBankWithSlipWalls) {
+  expectStillWater(bank(45), "45slip",
+                   "\"(left|bed)\" { type freeSlip; }\nbank { type slip; beta 1e-3; tau0 10; }\n");
+}
+TEST(SlopingWalls, StillWaterInACircularBowlWithFreeSlip) {
+  expectStillWater(bowl(), "bowlFreeSlip", "bowl { type freeSlip; }\n");
+}
+TEST(SlopingWalls, StillWaterInATankRotated10DegreesWithSlip) {
+  expectStillWater(rotatedTank(10), "rotatedSlip", "tank { type slip; beta 0.01; }\n");
 }
 
 // Moving water on a slope: the damBreak column (a = 0.05715 m, h = a/16) released against
