@@ -89,3 +89,22 @@ TEST_F(SolverBadInput, FailureBeforeTheFirstStepLeavesTheStartFolder) {
   expectRefused({"time step below minDeltaT 1e-07", "no step was taken",
                  "the start folder 0/ is left as it was"});
 }
+
+// constant/wallConditions (fem/WallConditions.hpp): each mistake names the file, the line
+// and the key, and the run writes nothing.
+TEST_F(SolverBadInput, NegativeSlipCoefficient) {
+  CaseRunner::write(c_->dir() / "constant/wallConditions",
+                    "tank\n{\n    type slip;\n    beta -0.01;\n}\n");
+  expectRefused({"wallConditions:4:", "tank/beta", ">= 0"});
+}
+
+TEST_F(SolverBadInput, UnknownWallType) {
+  CaseRunner::write(c_->dir() / "constant/wallConditions", "tank { type slipp; beta 0.01; }\n");
+  expectRefused(
+      {"wallConditions:1:", "tank/type", "noSlip, slip, freeSlip", "did you mean 'slip'?"});
+}
+
+TEST_F(SolverBadInput, WallConditionOfNoPatch) {
+  CaseRunner::write(c_->dir() / "constant/wallConditions", "tnak { type freeSlip; }\n");
+  expectRefused({"wallConditions:1:", "tnak", "did you mean 'tank'?"});
+}
