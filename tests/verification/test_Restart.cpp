@@ -44,15 +44,20 @@ CaseState finalState(const CaseRunner& c) {
 
 namespace {
 // Runs the coarse dam break straight to 0.1 and in two legs (to 0.04, then on to 0.1) with
-// `extra` appended to system/pfemSolution; the largest difference of the end states.
-double restartDifference(const std::string& extra, const std::string& tag) {
+// `extra` appended to system/pfemSolution (and `wallConditions` as constant/wallConditions
+// when given); the largest difference of the end states.
+double restartDifference(const std::string& extra, const std::string& tag,
+                         const std::string& wallConditions = "") {
   CaseRunner straight("damBreak", "-straight" + tag);
   coarseDamBreak(straight, "0.1");
   CaseRunner restarted("damBreak", "-restarted" + tag);
   coarseDamBreak(restarted, "0.04");
-  for (CaseRunner* c : {&straight, &restarted})
+  for (CaseRunner* c : {&straight, &restarted}) {
     CaseRunner::write(c->dir() / "system/pfemSolution",
                       CaseRunner::read(c->dir() / "system/pfemSolution") + "\n" + extra + "\n");
+    if (!wallConditions.empty())
+      CaseRunner::write(c->dir() / "constant/wallConditions", wallConditions);
+  }
   EXPECT_EQ(straight.run("blockPfemMesh").exitStatus, 0);
   const auto s = straight.run("pfemFoamLikeSolver");
   EXPECT_EQ(s.exitStatus, 0) << s.output;
@@ -77,6 +82,13 @@ TEST(Restart, RestartEqualsAStraightRunWithKluToo) {
   EXPECT_LE(
       restartDifference("stabilization { includeInertia yes; }\nlinear { solver klu; }", "-klu"),
       1e-12);
+}
+
+// Slip walls with a threshold: the wall nodes' slip velocity is in the time folder, and a
+// node the water reaches after the restart is found as in the straight run (a dry wall node
+// has u = 0), so the restart repeats the straight run here too.
+TEST(Restart, RestartEqualsAStraightRunWithSlipWalls) {
+  EXPECT_LE(restartDifference("", "-slip", "tank { type slip; beta 0.01; tau0 1; }\n"), 1e-12);
 }
 
 TEST(Restart, KilledRunLeavesCompleteFoldersAndRestarts) {
