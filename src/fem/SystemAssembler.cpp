@@ -244,21 +244,30 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
   ElementMatrix K;
   ElementVector f;
   ElementVelocities uOld;
-  auto frame = frames_.begin();
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    if (!prepareElement(e, elements_[e], positions, oldVelocity, elementDensity[e],
-                        elementViscosity[e], parameters, geometry, coefficients, uOld))
-      return static_cast<long>(e);
-    computeElementSystem(geometry, coefficients, parameters.bodyForce, uOld, K, f);
-    if (frame != frames_.end() && frame->element == e) toNodeFrames((frame++)->normal, K, f);
+  // The loop is compiled twice: without slip walls it is the loop it always was.
+  const auto elements = [&]<bool withFrames>() -> long {
+    auto frame = frames_.begin();
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+      if (!prepareElement(e, elements_[e], positions, oldVelocity, elementDensity[e],
+                          elementViscosity[e], parameters, geometry, coefficients, uOld))
+        return static_cast<long>(e);
+      computeElementSystem(geometry, coefficients, parameters.bodyForce, uOld, K, f);
+      if constexpr (withFrames)
+        if (frame != frames_.end() && frame->element == e) toNodeFrames((frame++)->normal, K, f);
 
-    const int* slot = slots_[e].data();
-    const double* k = K.data();
+      const int* slot = slots_[e].data();
+      const double* k = K.data();
 #pragma GCC unroll 81
-    for (int s = 0; s < dofsPerElement * dofsPerElement; ++s) values[slot[s]] += k[s];
-    const int* row = rows_[e].data();
-    for (int r = 0; r < dofsPerElement; ++r) rhs[row[r]] += f[r];
-  }
+      for (int s = 0; s < dofsPerElement * dofsPerElement; ++s) values[slot[s]] += k[s];
+      const int* row = rows_[e].data();
+      for (int r = 0; r < dofsPerElement; ++r) rhs[row[r]] += f[r];
+    }
+    return -1;
+  };
+  if (const long inverted = frames_.empty() ? elements.template operator()<false>()
+                                            : elements.template operator()<true>();
+      inverted >= 0)
+    return inverted;
   for (const FrictionTerm& t : friction_)
     values[t.slot] += t.length * t.law.coefficient(iterate ? (*iterate)[t.dof] : 0.0);
   for (const WallPressureTerm& t : wallPressure_) {
@@ -290,20 +299,31 @@ long SystemAssembler::residual(const std::vector<Vector>& positions,
   coefficients.inertiaInStabilization = parameters.inertiaInStabilization;
   ElementVector local, elementResidual;
   ElementVelocities uOld;
-  auto frame = frames_.begin();
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    if (!prepareElement(e, elements_[e], positions, oldVelocity, elementDensity[e],
-                        elementViscosity[e], parameters, geometry, coefficients, uOld))
-      return static_cast<long>(e);
-    const int* row = rows_[e].data();
-    for (int k = 0; k < dofsPerElement; ++k) local[k] = values_[row[k]];
-    const bool rotated = frame != frames_.end() && frame->element == e;
-    if (rotated) convertVelocities(frame->normal, local, false);
-    computeElementResidual(geometry, coefficients, parameters.bodyForce, uOld, local,
-                           elementResidual);
-    if (rotated) convertVelocities((frame++)->normal, elementResidual, true);
-    for (int k = 0; k < dofsPerElement; ++k) out[row[k]] += elementResidual[k];
-  }
+  const auto elements = [&]<bool withFrames>() -> long {
+    auto frame = frames_.begin();
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+      if (!prepareElement(e, elements_[e], positions, oldVelocity, elementDensity[e],
+                          elementViscosity[e], parameters, geometry, coefficients, uOld))
+        return static_cast<long>(e);
+      const int* row = rows_[e].data();
+      for (int k = 0; k < dofsPerElement; ++k) local[k] = values_[row[k]];
+      bool rotated = false;
+      if constexpr (withFrames) {
+        rotated = frame != frames_.end() && frame->element == e;
+        if (rotated) convertVelocities(frame->normal, local, false);
+      }
+      computeElementResidual(geometry, coefficients, parameters.bodyForce, uOld, local,
+                             elementResidual);
+      if constexpr (withFrames)
+        if (rotated) convertVelocities((frame++)->normal, elementResidual, true);
+      for (int k = 0; k < dofsPerElement; ++k) out[row[k]] += elementResidual[k];
+    }
+    return -1;
+  };
+  if (const long inverted = frames_.empty() ? elements.template operator()<false>()
+                                            : elements.template operator()<true>();
+      inverted >= 0)
+    return inverted;
   for (const FrictionTerm& t : friction_)
     out[t.dof] -= t.length * t.law.coefficient(y[t.dof]) * y[t.dof];
   for (const WallPressureTerm& t : wallPressure_) {
