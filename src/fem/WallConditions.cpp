@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "fem/DofNumbering.hpp"
 #include "io/NameTable.hpp"
 
 namespace pfem::fem {
@@ -110,6 +111,15 @@ WallConditions WallConditions::read(const Dictionary* dict, const CaseState& sta
   const Nodes& nodes = state.nodes;
   for (const Segment& s : state.wallSegments) {
     conditions.segments_.insert(ordered(nodes.id[s[0]], nodes.id[s[1]]));
+    for (int end = 0; end < 2; ++end) {
+      auto [it, added] =
+          conditions.alongWall_.try_emplace(nodes.id[s[end]], std::array<std::int64_t, 2>{-1, -1});
+      std::array<std::int64_t, 2>& along = it->second;
+      if (along[0] < 0)
+        along[0] = nodes.id[s[1 - end]];
+      else if (along[1] < 0)
+        along[1] = nodes.id[s[1 - end]];
+    }
     const int patch = nodes.patch[s[0]];
     if (patch == nodes.patch[s[1]] && conditions[patch].friction())
       conditions.frictionSegments_.insert(ordered(nodes.id[s[0]], nodes.id[s[1]]));
@@ -191,6 +201,52 @@ void WallConditions::startArrivingSlipNodes(Nodes& nodes, const std::vector<Tria
     const Vector& n = constraints[node].normal;
     const Vector tangent(-n.y(), n.x());
     nodes.u[node] = tangent.dot(sum.first / sum.second) * tangent;
+  }
+}
+
+std::vector<WallNeighbours> WallConditions::neighboursAlongWalls(
+    const Nodes& nodes, const std::vector<NodeConstraint>& constraints) const {
+  std::vector<WallNeighbours> result;
+  if (!anySlip_) return result;
+  std::unordered_map<std::int64_t, int> indexOf;
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    if (nodes.isWall(n)) indexOf.emplace(nodes.id[n], static_cast<int>(n));
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (!constraints[n].isRotated()) continue;
+    WallNeighbours w;
+    w.node = static_cast<int>(n);
+    if (const auto it = alongWall_.find(nodes.id[n]); it != alongWall_.end())
+      for (int k = 0; k < 2; ++k)
+        if (const auto found = indexOf.find(it->second[k]); found != indexOf.end())
+          w.along[k] = found->second;
+    result.push_back(w);
+  }
+  return result;
+}
+
+void departureVelocities(const std::vector<WallNeighbours>& along, const DofNumbering& dofs,
+                         const Nodes& nodes, double dt, std::vector<Vector>& velocity) {
+  for (const WallNeighbours& w : along) {
+    const int a = w.node;
+    if (!dofs.isActive(a)) continue;
+    const Vector n = dofs.normal(a);
+    if (n == Vector::Zero()) continue;
+    const Vector t(-n.y(), n.x());
+    const double travel = dt * t.dot(nodes.u[a]);  // along t in the step
+    if (travel == 0.0) continue;
+    // The neighbour upstream: the one behind the node along its motion.
+    int upstream = -1;
+    double best = 0.0;
+    for (int b : w.along) {
+      if (b < 0) continue;
+      const double behind = -(nodes.x[b] - nodes.x[a]).dot(t) * (travel > 0 ? 1.0 : -1.0);
+      if (behind > best) best = behind, upstream = b;
+    }
+    if (upstream < 0 || !dofs.isActive(upstream)) continue;  // dry upstream: its own value
+    const double fraction =
+        std::min(1.0, std::abs(travel) / (nodes.x[upstream] - nodes.x[a]).norm());
+    const Vector departure = (1.0 - fraction) * nodes.u[a] + fraction * nodes.u[upstream];
+    velocity[a] = t.dot(departure) * t;
   }
 }
 

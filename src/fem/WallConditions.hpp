@@ -18,10 +18,12 @@
 // A slip or freeSlip node keeps its velocity unknowns in the wall's (normal, tangent) frame,
 // with the normal one fixed to 0 (NodeConstraint::normal); at a corner of the walls
 // (fem/WallNormals.hpp) it is held like a noSlip node. Wall nodes never move.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -80,6 +82,12 @@ struct SlipBoundary {
   std::vector<WallFriction> friction;  // sorted by node
   std::vector<WallEdge> edges;         // in triangle order
   bool empty() const { return friction.empty() && edges.empty(); }
+};
+
+// A slip node and its neighbours along the walls (node indices, -1: none).
+struct WallNeighbours {
+  int node = -1;
+  std::array<int, 2> along{-1, -1};
 };
 
 class WallCondition {
@@ -165,6 +173,11 @@ class WallConditions {
   void startArrivingSlipNodes(Nodes& nodes, const std::vector<Triangle>& triangles,
                               const std::vector<NodeConstraint>& constraints) const;
 
+  // The neighbours along the walls of each rotated node of `constraints` (for
+  // departureVelocities); empty without slip patches.
+  std::vector<WallNeighbours> neighboursAlongWalls(
+      const Nodes& nodes, const std::vector<NodeConstraint>& constraints) const;
+
   const WallNormals& normals() const { return normals_; }
 
  private:
@@ -174,6 +187,18 @@ class WallConditions {
   // The wall segments, and those of patches with friction, by the ids of their ends
   // (smaller first); filled only when some patch slips.
   std::set<std::pair<std::int64_t, std::int64_t>> segments_, frictionSegments_;
+  // Each wall node's neighbours along its segments, by id (-1: none; a third is ignored).
+  std::unordered_map<std::int64_t, std::array<std::int64_t, 2>> alongWall_;
 };
+
+// The old velocity u^n of each slip node taken where its fluid was at the start of the step
+// (doc/theory.md, "Boundary conditions"): a slip node does not move with its fluid, so its
+// inertia term is the time derivative at a fixed point, which needs the convective term;
+// it is taken semi-Lagrangian, u^n(x_a - dt u_a^n), interpolated along the wall between
+// the node and its upstream neighbour (the node's own value when that neighbour is dry),
+// tangentially. `velocity` holds u^n of all nodes and is changed at the nodes of `along`.
+class DofNumbering;
+void departureVelocities(const std::vector<WallNeighbours>& along, const DofNumbering& dofs,
+                         const Nodes& nodes, double dt, std::vector<Vector>& velocity);
 
 }  // namespace pfem::fem

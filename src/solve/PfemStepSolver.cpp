@@ -65,6 +65,12 @@ struct PfemStepSolver::Impl {
     std::vector<Vector> velocity, velocityChange;
     std::vector<double> pressure, pressureChange;
   } history;
+  // Slip walls: each slip node's neighbours along the walls (per connectivity), and u^n
+  // with the slip nodes' taken at their fluid's departure point (per step); oldVelocity
+  // points at nodes.u when there are none.
+  std::vector<fem::WallNeighbours> wallNeighbours;
+  std::vector<Vector> departureVelocity;
+  const std::vector<Vector>* oldVelocity = nullptr;
   std::vector<Vector> startVelocity;  // the nodes' u^n and p^n at the start of this step
   std::vector<double> startPressure;
   double lastDt = 0.0;
@@ -160,6 +166,7 @@ struct PfemStepSolver::Impl {
     assembler.buildPattern(dofs, triangles,
                            wallConditions.slipBoundary(nodes, triangles, constraints));
     wallConditions.startArrivingSlipNodes(nodes, triangles, constraints);
+    wallNeighbours = wallConditions.neighboursAlongWalls(nodes, constraints);
     computeElementProperties(nodes, triangles);
     needsAnalysis = true;
     haveFactorization = false;
@@ -269,9 +276,9 @@ struct PfemStepSolver::Impl {
     const bool factorize = factorizeNext || !haveFactorization ||
                            settings.refactorize == Refactorization::everyIteration;
     // A fresh factorization needs the matrix; the chord iterations only the residual.
-    const long inverted = factorize ? assembler.assemble(positions, nodes.u, elementDensity,
+    const long inverted = factorize ? assembler.assemble(positions, *oldVelocity, elementDensity,
                                                          elementViscosity, parameters, &y)
-                                    : assembler.residual(positions, nodes.u, elementDensity,
+                                    : assembler.residual(positions, *oldVelocity, elementDensity,
                                                          elementViscosity, parameters, y, residual);
     const Clock::time_point assembled = Clock::now();
     assemblySeconds += std::chrono::duration<double>(assembled - start).count();
@@ -377,6 +384,12 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
     if (d[fem::pressureComponent] >= 0) m.iterate[d[fem::pressureComponent]] = nodes.p[n];
   }
   m.startVelocity = nodes.u;
+  m.oldVelocity = &nodes.u;
+  if (!m.wallNeighbours.empty()) {
+    m.departureVelocity = nodes.u;
+    fem::departureVelocities(m.wallNeighbours, m.dofs, nodes, dt, m.departureVelocity);
+    m.oldVelocity = &m.departureVelocity;
+  }
   m.startPressure = nodes.p;
   const Eigen::VectorXd plainGuess = m.iterate;
   const bool extrapolated = m.extrapolate(nodes, dt);

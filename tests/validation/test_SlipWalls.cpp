@@ -214,3 +214,57 @@ TEST(SlipWalls, BlockOnAFrictionlessInclineAcceleratesAtGSinTheta) {
 TEST(SlipWalls, SlipTendsToFreeSlipAsBetaGrows) {
   expectFrictionlessSlide("betaLarge", "type slip; beta 1e12;");
 }
+
+// The damBreak tutorial on a frictionless (freeSlip) tank. The water accelerates along the
+// bed, so the fixed wall nodes need the convective part of their inertia (the departure
+// velocity along the wall): without it they ran ahead of the water above them (1.17 m/s
+// under particles at 0.63 m/s at t = 0.06 s) and sheared the elements at the wall until
+// they inverted (88 retried steps of 378). Measured with it: the wall nodes within 0.05 m/s of
+// the particles above them (median 2.5%), 31 retries of 223 steps, the front within 1.6% of Martin
+// & Moyce after the best delay (noSlip: 2.5%). The test asks for the tolerances of
+// test_DamBreak.cpp for the front, 0.1 m/s (a tenth of the front's speed) for the wall
+// nodes, and at most one step in five retried.
+TEST(SlipWalls, DamBreakOnAFreeSlipBedCarriesTheWallNodesWithTheWater) {
+  CaseRunner c("damBreak", "freeSlip");
+  CaseRunner::write(c.dir() / "constant/wallConditions", "tank { type freeSlip; }\n");
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+  long steps = 0, retries = 0;
+  const std::size_t end = solver.output.find("End of run");
+  ASSERT_NE(end, std::string::npos);
+  ASSERT_EQ(std::sscanf(solver.output.c_str() + solver.output.find("after", end),
+                        "after %ld steps (%ld step retries)", &steps, &retries),
+            2);
+  EXPECT_LE(retries, steps / 5) << solver.output;
+  const auto compare = c.run("compareFront", "-length 0.05715");
+  ASSERT_EQ(compare.exitStatus, 0) << compare.output;
+  double delay = -1, error = 1;
+  const std::size_t at = compare.output.find("after delay dT = ");
+  ASSERT_NE(at, std::string::npos) << compare.output;
+  ASSERT_EQ(std::sscanf(compare.output.c_str() + at, "after delay dT = %lf: %lf%%", &delay, &error),
+            2);
+  EXPECT_LT(error / 100, 0.04) << compare.output;
+
+  for (const char* time : {"0.06", "0.1"}) {
+    const CaseState s = readTimeFolder(c.dir() / time);
+    int checked = 0;
+    for (std::size_t w = 0; w < s.nodes.size(); ++w) {
+      // Wet bed nodes away from the corners.
+      if (!s.nodes.isWall(w) || s.nodes.x[w].y() != 0.0 || s.nodes.u[w] == Vector::Zero() ||
+          s.nodes.x[w].x() < 0.01)
+        continue;
+      double sum = 0;
+      int near = 0;
+      for (std::size_t i = 0; i < s.nodes.size(); ++i)
+        if (!s.nodes.isWall(i) && std::abs(s.nodes.x[i].x() - s.nodes.x[w].x()) < s.nodes.h[w] &&
+            s.nodes.x[i].y() < 2 * s.nodes.h[w])
+          sum += s.nodes.u[i].x(), ++near;
+      if (near == 0) continue;
+      EXPECT_NEAR(s.nodes.u[w].x(), sum / near, 0.1)
+          << "t = " << time << ", x = " << s.nodes.x[w].x();
+      ++checked;
+    }
+    EXPECT_GT(checked, 10) << "t = " << time;
+  }
+}
