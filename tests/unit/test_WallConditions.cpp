@@ -276,3 +276,31 @@ TEST(SlipAssembly, MatrixFreeResidualEqualsAssembledOneAndStaysSymmetric) {
               1e-12 * assembled.lpNorm<Eigen::Infinity>());
   }
 }
+
+// The departure velocity of a slip node: u^n where its fluid was, dt u^n upstream along the
+// wall, interpolated between the node and its upstream neighbour, tangentially.
+TEST(WallConditions, DepartureVelocityIsTakenUpstreamAlongTheWall) {
+  CaseState s = makeLatticeTank(LatticeTankOptions{});  // h = 0.1, bed nodes at y = 0
+  const Dictionary dict = Dictionary::fromString("walls { type freeSlip; }", "wallConditions");
+  const WallConditions conditions = WallConditions::read(&dict, s);
+  const std::vector<NodeConstraint> c = conditions.constraints(s.nodes);
+  const DofNumbering dofs(c, s.triangles);
+  for (std::size_t n = 0; n < s.nodes.size(); ++n)
+    s.nodes.u[n] = Vector(1.0 + 2.0 * s.nodes.x[n].x(), s.nodes.isWall(n) ? 0.0 : 0.3);
+  const std::vector<WallNeighbours> along = conditions.neighboursAlongWalls(s.nodes, c);
+  std::vector<Vector> velocity = s.nodes.u;
+  const double dt = 0.02;
+  departureVelocities(along, dofs, s.nodes, dt, velocity);
+  int checked = 0;
+  for (std::size_t n = 0; n < s.nodes.size(); ++n) {
+    if (!c[n].isRotated() || !dofs.isActive(n) || s.nodes.x[n].y() != 0.0) continue;
+    // The bed's upstream neighbour is h to the left: u = 1 + 2x is linear along it.
+    const double x = s.nodes.x[n].x(), travel = dt * s.nodes.u[n].x();
+    EXPECT_NEAR(velocity[n].x(), 1.0 + 2.0 * (x - travel), 1e-14) << "x = " << x;
+    EXPECT_NEAR(velocity[n].y(), 0.0, 1e-15);
+    ++checked;
+  }
+  EXPECT_GT(checked, 2);
+  for (std::size_t n = 0; n < s.nodes.size(); ++n)
+    if (!s.nodes.isWall(n)) EXPECT_EQ(velocity[n], s.nodes.u[n]);  // particles move with theirs
+}
