@@ -17,7 +17,10 @@
 //
 // A slip or freeSlip node keeps its velocity unknowns in the wall's (normal, tangent) frame,
 // with the normal one fixed to 0 (NodeConstraint::normal); at a corner of the walls
-// (fem/WallNormals.hpp) it is held like a noSlip node. Wall nodes never move.
+// (fem/WallNormals.hpp) it is held like a noSlip node. Wall nodes never move: a slip node
+// carries the velocity of the fluid passing it, whose old value the step takes where that
+// fluid was (departureVelocities) or, for a node the mesh has just reached, from the
+// fluid arriving there (startArrivingSlipNodes).
 #include <array>
 #include <cstdint>
 #include <memory>
