@@ -6,6 +6,15 @@
 // solvers expect) and records, for every element, the position in the value array of each of its
 // dofsPerElement^2 local entries. assemble() then only zeroes the values and adds each element
 // matrix through those positions: no triplets, no search, no allocation.
+//
+// Slip walls (doc/theory.md, "Boundary conditions"): the element system of a triangle with a
+// rotated node (DofNumbering::normal) is turned to that node's (normal, tangent) frame,
+// K <- Q^T K Q and f <- Q^T f, before it is scattered; the wall friction of each slip node
+// (fem/WallConditions.hpp, WallFriction) adds its lumped Robin term length * c(u_t) to the
+// diagonal of its tangential unknown; and on each wetted wall segment at a slip node the
+// pressure's wall term is taken in the gradient form (WallEdge, symmetric in the momentum
+// and continuity rows), so that the kink of a polygonal wall between two normals does not
+// push the fluid along it. None costs anything in a scene without slip walls.
 #include <Eigen/SparseCore>
 #include <span>
 #include <vector>
@@ -43,15 +52,19 @@ class SystemAssembler {
  public:
   // Pattern of the matrix for this numbering and mesh: every pair of unknowns of two nodes
   // that share a triangle (a node with itself included).
-  void buildPattern(const DofNumbering& dofs, const std::vector<Triangle>& triangles);
+  // slip: what the slip walls add on this mesh (WallConditions::slipBoundary).
+  void buildPattern(const DofNumbering& dofs, const std::vector<Triangle>& triangles,
+                    const SlipBoundary& slip = {});
 
   // Assembles the matrix values and the right-hand side on the configuration `positions`
   // (all nodes, indexed like Nodes), with u^n = `oldVelocity` and one density and
   // viscosity per element. Returns -1, or the index of the first element whose area is not
   // positive there (inverted or degenerate: the configuration is not admissible).
+  // iterate: the current unknowns, which the friction of a slip wall with a threshold
+  // (tau0 > 0) is evaluated at (Picard: its secant coefficient); needed only then.
   long assemble(const std::vector<Vector>& positions, const std::vector<Vector>& oldVelocity,
                 std::span<const double> elementDensity, std::span<const double> elementViscosity,
-                const AssemblyParameters& parameters);
+                const AssemblyParameters& parameters, const Eigen::VectorXd* iterate = nullptr);
 
   // r = f - A y on the configuration `positions`, element by element without forming A
   // (the same arguments as assemble()). Returns like assemble().
@@ -79,6 +92,30 @@ class SystemAssembler {
   // constrained.
   std::vector<std::array<int, dofsPerElement * dofsPerElement>> slots_;
   std::vector<std::array<int, dofsPerElement>> rows_;  // equation of each local row, or size
+  // The elements with a rotated node, in element order, with each node's normal (zero: not
+  // rotated); empty without slip walls.
+  struct ElementFrame {
+    std::size_t element;
+    std::array<Vector, nodesPerElement> normal;
+  };
+  std::vector<ElementFrame> frames_;
+  // The lumped wall friction: the tangential unknown, its diagonal slot, length and law.
+  struct FrictionTerm {
+    int dof;
+    int slot;
+    double length;
+    SlipLaw law;
+  };
+  std::vector<FrictionTerm> friction_;
+  // The pressure's wall term: a constant added at two slots (momentum row of a slip node's
+  // tangential unknown, pressure column; and its transpose).
+  struct WallPressureTerm {
+    int velocityDof, pressureDof;
+    int momentumSlot, continuitySlot;
+    double value;
+  };
+  std::vector<WallPressureTerm> wallPressure_;
+  bool frictionNeedsIterate_ = false;
 };
 
 }  // namespace pfem::fem

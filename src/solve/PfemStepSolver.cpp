@@ -73,6 +73,12 @@ struct PfemStepSolver::Impl {
     std::vector<Vector> velocity, velocityChange;
     std::vector<double> pressure, pressureChange;
   } history;
+  // Slip walls: each slip node's neighbours along the walls (per connectivity), and u^n
+  // with the slip nodes' taken at their fluid's departure point (per step); oldVelocity
+  // points at nodes.u when there are none.
+  std::vector<fem::WallNeighbours> wallNeighbours;
+  std::vector<Vector> departureVelocity;
+  const std::vector<Vector>* oldVelocity = nullptr;
   std::vector<Vector> startVelocity;  // the nodes' u^n and p^n at the start of this step
   std::vector<double> startPressure;
   double lastDt = 0.0;
@@ -162,12 +168,13 @@ struct PfemStepSolver::Impl {
     }
   }
 
-  // The velocity and pressure of node n in the iterate y (zero where constrained).
+  // The velocity and pressure of node n in the iterate y (zero where constrained; a slip
+  // wall node's velocity turned back from its wall frame).
   Vector velocityOf(const Eigen::VectorXd& y, std::size_t n) const {
     Vector v = Vector::Zero();
     for (int i = 0; i < dim; ++i)
       if (const int d = dofs.dof(n, i); d >= 0) v[i] = y[d];
-    return v;
+    return dofs.fromUnknowns(n, v);
   }
   double pressureOf(const Eigen::VectorXd& y, std::size_t n) const {
     const int d = dofs.dof(n, fem::pressureComponent);
@@ -246,12 +253,7 @@ struct PfemStepSolver::Impl {
   void commitHistory(Nodes& nodes, const std::vector<Triangle>& triangles, double dt,
                      const Eigen::VectorXd& y) {
     if (!laws.anyHistory()) return;
-    for (std::size_t n = 0; n < nodes.size(); ++n) {
-      Vector x = nodes.x[n];
-      for (int i = 0; i < dim; ++i)
-        if (const int d = dofs.dof(n, i); d >= 0) x[i] += dt * y[d];
-      positions[n] = x;
-    }
+    moveToIterate(nodes, dt, y);
     std::vector<std::array<double, 3>> sum(nodes.size(), {0.0, 0.0, 0.0});
     std::vector<double> weight(nodes.size(), 0.0);
     std::array<int, 3> particle, law;
@@ -295,10 +297,14 @@ struct PfemStepSolver::Impl {
     }
   }
 
-  void setConnectivity(const Nodes& nodes, const std::vector<Triangle>& triangles) {
+  void setConnectivity(Nodes& nodes, const std::vector<Triangle>& triangles) {
     mapMaterials(nodes);
-    dofs = fem::DofNumbering(wallConditions.constraints(nodes), triangles);
-    assembler.buildPattern(dofs, triangles);
+    const std::vector<fem::NodeConstraint> constraints = wallConditions.constraints(nodes);
+    dofs = fem::DofNumbering(constraints, triangles);
+    assembler.buildPattern(dofs, triangles,
+                           wallConditions.slipBoundary(nodes, triangles, constraints));
+    wallConditions.startArrivingSlipNodes(nodes, triangles, constraints);
+    wallNeighbours = wallConditions.neighboursAlongWalls(nodes, constraints);
     computeElementProperties(nodes, triangles);
     needsAnalysis = true;
     haveFactorization = false;
@@ -366,12 +372,14 @@ struct PfemStepSolver::Impl {
     for (std::size_t n = 0; n < nodes.size(); ++n) {
       const std::size_t k = n;
       const auto& d = dofs.dofs(n);
-      if (nodes.u[n] == history.velocity[k])
+      if (nodes.u[n] == history.velocity[k]) {
+        const Vector change = dofs.toUnknowns(n, history.velocityChange[k]);
         for (int i = 0; i < dim; ++i)
           if (d[i] >= 0) {
-            iterate[d[i]] += ratio * history.velocityChange[k][i];
+            iterate[d[i]] += ratio * change[i];
             changed = true;
           }
+      }
       const int dp = d[fem::pressureComponent];
       if (dp >= 0 && nodes.p[n] == history.pressure[k]) {
         iterate[dp] += ratio * history.pressureChange[k];
@@ -394,15 +402,21 @@ struct PfemStepSolver::Impl {
     lastDt = dt;
   }
 
+  // positions = x^n + dt u(y), the configuration of the iterate y.
+  void moveToIterate(const Nodes& nodes, double dt, const Eigen::VectorXd& y) {
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      Vector x = nodes.x[n];
+      if (!nodes.isWall(n))  // a slip wall node has velocity unknowns but stays in place
+        for (int i = 0; i < dim; ++i)
+          if (const int d = dofs.dof(n, i); d >= 0) x[i] += dt * y[d];
+      positions[n] = x;
+    }
+  }
+
   bool evaluate(const Nodes& nodes, double dt, const fem::AssemblyParameters& parameters,
                 const Eigen::VectorXd& y, Eigen::VectorXd& g) {
     const Clock::time_point start = Clock::now();
-    for (std::size_t n = 0; n < nodes.size(); ++n) {
-      Vector x = nodes.x[n];
-      for (int i = 0; i < dim; ++i)
-        if (const int d = dofs.dof(n, i); d >= 0) x[i] += dt * y[d];
-      positions[n] = x;
-    }
+    moveToIterate(nodes, dt, y);
     if (laws.anyNonlinear()) {
       updateElementStress(nodes, assembler.elements(), dt, y);
       if (evaluations == 0) elementStabilizationViscosity = elementViscosity;
@@ -413,9 +427,9 @@ struct PfemStepSolver::Impl {
     const bool factorize = factorizeNext || !haveFactorization || laws.anyNonlinear() ||
                            settings.refactorize == Refactorization::everyIteration;
     // A fresh factorization needs the matrix; the chord iterations only the residual.
-    const long inverted = factorize ? assembler.assemble(positions, nodes.u, elementDensity,
-                                                         elementViscosity, parameters)
-                                    : assembler.residual(positions, nodes.u, elementDensity,
+    const long inverted = factorize ? assembler.assemble(positions, *oldVelocity, elementDensity,
+                                                         elementViscosity, parameters, &y)
+                                    : assembler.residual(positions, *oldVelocity, elementDensity,
                                                          elementViscosity, parameters, y, residual);
     const Clock::time_point assembled = Clock::now();
     assemblySeconds += std::chrono::duration<double>(assembled - start).count();
@@ -518,11 +532,18 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
   m.iterate.resize(m.dofs.size());
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     const auto& d = m.dofs.dofs(n);
+    const Vector u = m.dofs.toUnknowns(n, nodes.u[n]);  // a slip wall node's in its wall frame
     for (int i = 0; i < dim; ++i)
-      if (d[i] >= 0) m.iterate[d[i]] = nodes.u[n][i];
+      if (d[i] >= 0) m.iterate[d[i]] = u[i];
     if (d[fem::pressureComponent] >= 0) m.iterate[d[fem::pressureComponent]] = nodes.p[n];
   }
   m.startVelocity = nodes.u;
+  m.oldVelocity = &nodes.u;
+  if (!m.wallNeighbours.empty()) {
+    m.departureVelocity = nodes.u;
+    fem::departureVelocities(m.wallNeighbours, m.dofs, nodes, dt, m.departureVelocity);
+    m.oldVelocity = &m.departureVelocity;
+  }
   m.startPressure = nodes.p;
   const Eigen::VectorXd plainGuess = m.iterate;
   const bool extrapolated = m.extrapolate(nodes, dt);
@@ -583,7 +604,11 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
         continue;
       }
       const auto& d = m.dofs.dofs(n);
-      for (int i = 0; i < dim; ++i) nodes.u[n][i] = d[i] >= 0 ? m.iterate[d[i]] : 0.0;
+      // u = 0 at a noSlip wall node; a slip wall node keeps its fluid velocity (it does not
+      // move: the particle motion moves particles only).
+      Vector u;
+      for (int i = 0; i < dim; ++i) u[i] = d[i] >= 0 ? m.iterate[d[i]] : 0.0;
+      nodes.u[n] = m.dofs.fromUnknowns(n, u);
       const int dp = d[fem::pressureComponent];
       nodes.p[n] = dp >= 0 ? m.iterate[dp] : 0.0;
     }
