@@ -43,7 +43,8 @@ TimeStepControl::TimeStepControl(const ControlDict& control, const TimeStepContr
                                  double previousDeltaT)
     : control_(control), limits_(limits), previous_(previousDeltaT) {}
 
-double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSchedule& writes) {
+double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSchedule& writes,
+                                double maxStep) {
   double dt = control_.deltaT;
   if (control_.adjustTimeStep) {
     double courantLimit = control_.maxDeltaT;
@@ -52,7 +53,7 @@ double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSche
       if (!nodes.isWall(i) && speed > 0)
         courantLimit = std::min(courantLimit, control_.maxCo * nodes.h[i] / speed);
     }
-    dt = std::min(courantLimit, control_.maxDeltaT);
+    dt = std::min({courantLimit, control_.maxDeltaT, maxStep});
     if (previous_ > 0)
       dt = std::min(dt, limits_.maxIncrease * previous_);
     else

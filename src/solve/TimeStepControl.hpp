@@ -1,6 +1,7 @@
 #pragma once
 // Time step size (doc/theory.md, "Time step") and write times.
 #include <cstdint>
+#include <limits>
 
 #include "core/CaseState.hpp"
 #include "io/Time.hpp"
@@ -41,10 +42,13 @@ class TimeStepControl {
   void save(CaseState& state) const;
 
   // The step to take from `time`: controlDict deltaT when adjustTimeStep is off; otherwise
-  // min(maxCo h/|u|, maxDeltaT, maxIncrease * previous). Then shortened so that the run
+  // min(maxCo h/|u|, maxDeltaT, maxStep, maxIncrease * previous), maxStep the body force's
+  // (the ground motion's resolution, BodyForce::maxStep). Then shortened so that the run
   // lands exactly on endTime and (adjustableRunTime) on the next write time; a step that
   // would leave a sliver shorter than 1% of itself before such a time is stretched to it.
-  double propose(const Nodes& nodes, double time, const WriteSchedule& writes);
+  double propose(const Nodes& nodes, double time, const WriteSchedule& writes,
+                 double maxStep = std::numeric_limits<double>::infinity());
+  bool adjusts() const { return control_.adjustTimeStep; }
 
   // The step just failed: halve it. False when the result is below minDeltaT.
   bool halve();

@@ -89,3 +89,39 @@ TEST_F(SolverBadInput, FailureBeforeTheFirstStepLeavesTheStartFolder) {
   expectRefused({"time step below minDeltaT 1e-07", "no step was taken",
                  "the start folder 0/ is left as it was"});
 }
+
+// constant/groundMotion (issue 9, item 8): each mistake is refused before the first step,
+// at its file, line and key, and nothing is written.
+TEST_F(SolverBadInput, GroundMotionTimesNotIncreasing) {
+  CaseRunner::write(c_->dir() / "constant/groundMotion",
+                    "type table;\nvalues ((0 0 0) (0.5 1 0)\n        (0.5 2 0));\n");
+  expectRefused({"constant/groundMotion:3:", "'values'", "row 3", "increase strictly"});
+}
+
+TEST_F(SolverBadInput, GroundMotionDataFileWithABadLine) {
+  CaseRunner::write(c_->dir() / "constant/groundMotion", "type table; file \"accel.dat\";\n");
+  CaseRunner::write(c_->dir() / "constant/accel.dat", "# t ax ay\n0 0 0\n0.1 nan 0\n0.2 0 0\n");
+  expectRefused({"constant/accel.dat:3:5:", "not a finite number"});
+  CaseRunner::write(c_->dir() / "constant/accel.dat", "0 0 0\n0.1 1\n");
+  expectRefused({"constant/accel.dat:2:", "expected 3 columns (t ax ay), found 2"});
+  CaseRunner::write(c_->dir() / "constant/accel.dat", "0 0 0\n0.2 1 0\n0.1 0 0\n");
+  expectRefused({"constant/accel.dat:3:", "increase strictly"});
+}
+
+TEST_F(SolverBadInput, GroundMotionUnknownTypeOrKey) {
+  CaseRunner::write(c_->dir() / "constant/groundMotion",
+                    "type harmonik; amplitude (1 0); frequency 2;\n");
+  expectRefused({"groundMotion", "'type'", "did you mean 'harmonic'"});
+  CaseRunner::write(c_->dir() / "constant/groundMotion",
+                    "type harmonic; amplitude (1 0); frequency 2; durations 1;\n");
+  expectRefused({"groundMotion", "durations", "did you mean 'duration'"});
+  CaseRunner::write(c_->dir() / "constant/groundMotion",
+                    "type harmonic; amplitude (1 0); frequency -2;\n");
+  expectRefused({"groundMotion", "'frequency'", "positive"});
+}
+
+TEST_F(SolverBadInput, GroundMotionFinerThanMinDeltaT) {
+  CaseRunner::write(c_->dir() / "constant/groundMotion",
+                    "type table; values ((0 0 0) (1e-8 1 0) (1 0 0));\n");
+  expectRefused({"groundMotion", "1e-08", "minDeltaT 1e-07", "pfemSolution"});
+}

@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     const StepSettings stepSettings = StepSettings::read(pfemSolution);
     const TransportProperties transport = TransportProperties::read(
         Dictionary::fromFile(caseDir / "constant" / "transportProperties"));
-    const BodyForce bodyForce = BodyForce::read(Dictionary::fromFile(caseDir / "constant" / "g"));
+    const BodyForce bodyForce = BodyForce::read(caseDir);
     // A killed run's leftovers go first, so that the start folder is chosen among whole ones.
     for (const std::string& line : cleanLeftoversOfKilledRuns(caseDir))
       std::printf("pfemFoamLikeSolver: %s\n", line.c_str());
