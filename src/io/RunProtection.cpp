@@ -1,9 +1,12 @@
 #include "io/RunProtection.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "core/InputError.hpp"
@@ -89,6 +92,47 @@ std::vector<std::string> cleanLeftoversOfKilledRuns(const std::filesystem::path&
     }
   }
   return done;
+}
+
+namespace {
+
+// Whether a file can be created in `folder`; the reason when not.
+bool canCreateIn(const std::filesystem::path& folder, std::string& reason) {
+  const std::filesystem::path probe =
+      folder / (".pfemWriteCheck-" + std::to_string(static_cast<long>(::getpid())));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    reason = std::strerror(errno);
+    return errno == EEXIST;  // a probe of an earlier run of this pid: the folder is writable
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return true;
+}
+
+}  // namespace
+
+void checkCaseWritable(const std::filesystem::path& caseDir) {
+  std::vector<std::filesystem::path> folders{caseDir};
+  std::error_code ec;
+  const std::filesystem::path post = caseDir / "postProcessing";
+  if (std::filesystem::is_directory(post, ec)) {
+    folders.push_back(post);
+    for (auto it = std::filesystem::recursive_directory_iterator(post, ec);
+         !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+      if (it.depth() >= 1) it.disable_recursion_pending();
+      if (it->is_directory(ec) && !it->is_symlink(ec)) folders.push_back(it->path());
+    }
+  }
+  for (const auto& folder : folders) {
+    std::string reason;
+    if (!canCreateIn(folder, reason))
+      throw InputError("cannot write in " +
+                       std::filesystem::absolute(folder).lexically_normal().string() + " (" +
+                       reason +
+                       "): the run writes its time folders, the .pvd and postProcessing/ in the "
+                       "case folder; make it writable, or run a copy of the case");
+  }
 }
 
 }  // namespace pfem

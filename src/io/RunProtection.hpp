@@ -18,4 +18,11 @@ void protectLaterResults(const std::filesystem::path& caseDir, double startTime,
 // removed when it did. Returns a line per leftover, for the log.
 std::vector<std::string> cleanLeftoversOfKilledRuns(const std::filesystem::path& caseDir);
 
+// A run writes its time folders and <case>.pvd into the case folder and its functions' files
+// under postProcessing/: InputError, before the first step, when it cannot create a file in
+// the case folder or in postProcessing/ and the folders under it (two levels), e.g. a
+// read-only folder or file system. Tried by creating a hidden file, since permission bits do
+// not tell (root ignores them; a read-only mount or an immutable folder does not).
+void checkCaseWritable(const std::filesystem::path& caseDir);
+
 }  // namespace pfem

@@ -125,3 +125,36 @@ TEST_F(SolverBadInput, GroundMotionFinerThanMinDeltaT) {
                     "type table; values ((0 0 0) (1e-8 1 0) (1 0 0));\n");
   expectRefused({"groundMotion", "1e-08", "minDeltaT 1e-07", "pfemSolution"});
 }
+
+// A read-only case folder (issue 12, row 13): a clear error before the first step, not a raw
+// filesystem message after several. Permission bits do not stop root, so the test makes the
+// folder immutable when it runs as root (chattr +i), and skips when it can do neither.
+TEST_F(SolverBadInput, ReadOnlyCaseFolder) {
+  const std::string dir = c_->dir().string();
+  auto writable = [&] {
+    const std::string probe = dir + "/.probe";
+    std::FILE* f = std::fopen(probe.c_str(), "w");
+    if (!f) return false;
+    std::fclose(f);
+    std::remove(probe.c_str());
+    return true;
+  };
+  std::string undo = "chmod u+w '" + dir + "'";
+  ASSERT_EQ(std::system(("chmod a-w '" + dir + "'").c_str()), 0);
+  if (writable() && std::system(("chattr +i '" + dir + "' 2>/dev/null").c_str()) == 0)
+    undo += "; chattr -i '" + dir + "'";
+  const bool readOnly = !writable();
+  // CaseRunner logs into the case folder, which is read-only: the log goes elsewhere.
+  const std::string log = testing::TempDir() + "readOnlyCase.log";
+  const std::string command =
+      std::string(PFEM_BIN_DIR) + "/pfemFoamLikeSolver -case '" + dir + "' > '" + log + "' 2>&1";
+  const int status = readOnly ? std::system(command.c_str()) : 0;
+  EXPECT_EQ(std::system(undo.c_str()), 0);
+  if (!readOnly) GTEST_SKIP() << "cannot make a folder read-only here";
+  EXPECT_NE(status, 0);
+  const std::string output = CaseRunner::read(log);
+  EXPECT_NE(output.find("cannot write in " + dir), std::string::npos) << output;
+  EXPECT_EQ(output.find("Time ="), std::string::npos) << "steps were taken:\n" << output;
+  EXPECT_EQ(listTimeFolders(c_->dir()).size(), 1u);
+  EXPECT_EQ(CaseRunner::read(c_->dir() / "0" / "pfem.vtu"), zero_);
+}

@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
     const TransportProperties transport = TransportProperties::read(
         Dictionary::fromFile(caseDir / "constant" / "transportProperties"));
     const BodyForce bodyForce = BodyForce::read(caseDir);
+    checkCaseWritable(caseDir);  // a read-only case fails here, not at the first write
     // A killed run's leftovers go first, so that the start folder is chosen among whole ones.
     for (const std::string& line : cleanLeftoversOfKilledRuns(caseDir))
       std::printf("pfemFoamLikeSolver: %s\n", line.c_str());
