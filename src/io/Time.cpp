@@ -73,6 +73,22 @@ ControlDict ControlDict::read(const Dictionary& dict) {
     dict.error("endTime", "endTime " + numberText(control.endTime) + " is not after startTime " +
                               numberText(control.startTime));
   control.deltaT = positive(dict, "deltaT", dict.get<double>("deltaT"));
+  // A step or write interval so short that the time cannot advance by it, or the run could
+  // not end: refused before the run starts instead of running for ever.
+  const double timeScale = std::max({std::abs(control.startTime), std::abs(control.endTime),
+                                     control.endTime - control.startTime});
+  const double shortest = ControlDict::shortestStepFraction * timeScale;
+  auto notTooShort = [&](const std::string& key, double value) {
+    if (value < shortest)
+      dict.error(key, key + " " + numberText(value) + " is below " + numberText(shortest) +
+                          ", 1e-12 of the run's time scale (startTime " +
+                          numberText(control.startTime) + ", endTime " +
+                          numberText(control.endTime) +
+                          "): the time cannot advance by it, or the run would need more "
+                          "than 10^12 steps");
+    return value;
+  };
+  notTooShort("deltaT", control.deltaT);
 
   control.writeControl =
       readEnum<WriteControl>(dict, "writeControl",
@@ -81,6 +97,8 @@ ControlDict ControlDict::read(const Dictionary& dict) {
                               {"adjustableRunTime", WriteControl::adjustableRunTime}},
                              WriteControl::timeStep);
   control.writeInterval = positive(dict, "writeInterval", dict.get<double>("writeInterval"));
+  if (control.writeControl != WriteControl::timeStep)
+    notTooShort("writeInterval", control.writeInterval);
   if (control.writeControl == WriteControl::timeStep &&
       control.writeInterval != std::floor(control.writeInterval))
     dict.error("writeInterval",
@@ -110,9 +128,15 @@ ControlDict ControlDict::read(const Dictionary& dict) {
 
   control.adjustTimeStep = dict.getOrDefault<bool>("adjustTimeStep", false);
   control.maxCo = positive(dict, "maxCo", dict.getOrDefault<double>("maxCo", control.maxCo));
+  if (control.maxCo < ControlDict::smallestMaxCo)
+    dict.error("maxCo", "maxCo " + numberText(control.maxCo) + " is below " +
+                            numberText(ControlDict::smallestMaxCo) +
+                            ": a million steps would move a particle by less than its spacing");
   control.maxDeltaT =
       positive(dict, "maxDeltaT", dict.getOrDefault<double>("maxDeltaT", control.maxDeltaT));
+  notTooShort("maxDeltaT", control.maxDeltaT);
   control.functions = dict.findDict("functions");
+  control.dict = &dict;
   return control;
 }
 

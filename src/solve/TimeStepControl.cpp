@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/InputError.hpp"
 
 namespace pfem {
 
@@ -41,7 +45,27 @@ bool WriteSchedule::stepEnded(double time, std::int64_t timeIndex) {
 
 TimeStepControl::TimeStepControl(const ControlDict& control, const TimeStepControls& limits,
                                  double previousDeltaT)
-    : control_(control), limits_(limits), previous_(previousDeltaT) {}
+    : control_(control), limits_(limits), previous_(previousDeltaT) {
+  auto refuse = [&](const std::string& key, double value, const std::string& why) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "%s %g is below minDeltaT %g (system/pfemSolution, timeStepping/minDeltaT): %s",
+                  key.c_str(), value, limits.minDeltaT, why.c_str());
+    if (control.dict) control.dict->error(key, text);
+    throw InputError(std::string("controlDict: ") + text);
+  };
+  if (control.deltaT < limits.minDeltaT)
+    refuse("deltaT", control.deltaT,
+           control.adjustTimeStep ? "the first step would be shorter than any step may be"
+                                  : "every step would be shorter than any step may be");
+  if (control.adjustTimeStep && control.maxDeltaT < limits.minDeltaT)
+    refuse("maxDeltaT", control.maxDeltaT, "no step could be both");
+  if (control.writeControl == WriteControl::adjustableRunTime &&
+      control.writeInterval < limits.minDeltaT)
+    refuse("writeInterval", control.writeInterval,
+           "with writeControl adjustableRunTime the steps are shortened to land on each write "
+           "time");
+}
 
 double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSchedule& writes,
                                 double maxStep) {

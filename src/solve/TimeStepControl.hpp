@@ -32,7 +32,10 @@ class WriteSchedule {
 class TimeStepControl {
  public:
   // previousDeltaT: the last unclipped step of the run being continued (0 at a fresh start;
-  // restore() takes it from a time folder).
+  // restore() takes it from a time folder). InputError (at the controlDict key when it was
+  // read from one) for limits that leave no step to take: deltaT below minDeltaT, maxDeltaT
+  // below it when the step adjusts, a writeInterval below it with adjustableRunTime (every
+  // step would be shortened to it).
   TimeStepControl(const ControlDict& control, const TimeStepControls& limits,
                   double previousDeltaT = 0);
 

@@ -288,3 +288,24 @@ TEST(ControlDict, MissingStartFolderNamesWhatWasExpected) {
     EXPECT_THAT(error.what(), HasSubstr("time folders: 0"));
   }
 }
+
+// Issue 12, row 6: a step, maximum step or write interval the time cannot advance by, and a
+// maxCo that moves nothing, are refused at their key instead of running for ever.
+TEST(ControlDict, StepsThatCannotAdvanceTheTimeAreRefused) {
+  for (const char* key : {"deltaT", "maxDeltaT"}) {
+    const InputError error = readError(std::string(key) + " 1e-300;\n");
+    EXPECT_EQ(error.keyPath(), key);
+    EXPECT_THAT(error.what(), HasSubstr("1e-12 of the run's time scale"));
+  }
+  const InputError interval = readError("writeControl runTime;\nwriteInterval 1e-300;\n");
+  EXPECT_EQ(interval.keyPath(), "writeInterval");
+  EXPECT_THAT(interval.what(), HasSubstr("writeInterval 1e-300 is below 1e-12"));
+  // The scale is the run's: a long run, or one far from t = 0, needs longer steps.
+  EXPECT_EQ(readError("endTime 1e7;\ndeltaT 1e-6;\n").keyPath(), "deltaT");
+  EXPECT_EQ(readError("startTime 1e7;\nendTime 1.00001e7;\ndeltaT 1e-6;\n").keyPath(), "deltaT");
+  EXPECT_EQ(ControlDict::read(controlDictWith("deltaT 1e-12;\n")).deltaT, 1e-12);
+  const InputError co = readError("maxCo 1e-300;\n");
+  EXPECT_EQ(co.keyPath(), "maxCo");
+  EXPECT_THAT(co.what(), HasSubstr("a million steps"));
+  EXPECT_EQ(ControlDict::read(controlDictWith("maxCo 5;\n")).maxCo, 5);
+}

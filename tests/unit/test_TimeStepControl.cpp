@@ -2,6 +2,7 @@
 // and end times, halving.
 #include <gtest/gtest.h>
 
+#include "core/InputError.hpp"
 #include "solve/TimeStepControl.hpp"
 
 using namespace pfem;
@@ -155,4 +156,34 @@ TEST(TimeStepControl, StepEndIsTheLandingTimeOrTimePlusTheStep) {
   // From just before a write time the step lands on it exactly.
   control.propose(n, 0.1 - 1e-4, writes);
   EXPECT_EQ(control.stepEnd(0.1 - 1e-4), writes.nextWriteTime());
+}
+
+// Issue 12, row 6: limits that leave no step to take are refused when the control is made
+// (before the first step), at the controlDict key when it was read from one.
+TEST(TimeStepControl, RefusesLimitsBelowMinDeltaT) {
+  auto message = [](const ControlDict& c, double minDeltaT) -> std::string {
+    try {
+      TimeStepControl control(c, TimeStepControls{minDeltaT, 1.2});
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  ControlDict c = adjustable();
+  EXPECT_EQ(message(c, 1e-7), "");
+  EXPECT_NE(message(c, 2e-3).find("deltaT 0.001 is below minDeltaT 0.002"), std::string::npos);
+  c.deltaT = 0.1;
+  EXPECT_NE(message(c, 0.06).find("maxDeltaT 0.05 is below minDeltaT 0.06"), std::string::npos);
+  c.maxDeltaT = 1;
+  c.deltaT = 0.5;
+  EXPECT_NE(message(c, 0.2).find("writeInterval 0.1 is below minDeltaT 0.2"), std::string::npos);
+  c.writeControl = WriteControl::runTime;  // writes do not shorten the steps
+  EXPECT_EQ(message(c, 0.2), "");
+  // Read from a controlDict: the error is at the key.
+  const Dictionary dict = Dictionary::fromString(
+      "startTime 0;\nendTime 1;\ndeltaT 1e-9;\nwriteInterval 10;\n", "controlDict");
+  const std::string at = message(ControlDict::read(dict), 1e-7);
+  EXPECT_NE(at.find("controlDict:3:"), std::string::npos) << at;
+  EXPECT_NE(at.find("in 'deltaT'"), std::string::npos) << at;
+  EXPECT_NE(at.find("system/pfemSolution"), std::string::npos) << at;
 }

@@ -158,3 +158,32 @@ TEST_F(SolverBadInput, ReadOnlyCaseFolder) {
   EXPECT_EQ(listTimeFolders(c_->dir()).size(), 1u);
   EXPECT_EQ(CaseRunner::read(c_->dir() / "0" / "pfem.vtu"), zero_);
 }
+
+// Issue 12, row 6: steps and write intervals that cannot make progress are refused up front,
+// at their key, and nothing is written (writeInterval 1e-300 ran for ever).
+TEST_F(SolverBadInput, StepsThatCannotMakeProgress) {
+  const std::string control = CaseRunner::read(c_->dir() / "system/controlDict");
+  const std::string solution = CaseRunner::read(c_->dir() / "system/pfemSolution");
+  auto reset = [&] {
+    CaseRunner::write(c_->dir() / "system/controlDict", control);
+    CaseRunner::write(c_->dir() / "system/pfemSolution", solution);
+  };
+  c_->setEntry("system/controlDict", "writeInterval", "1e-300");
+  expectRefused({"controlDict", "'writeInterval'", "1e-12 of the run's time scale"});
+  reset();
+  c_->setEntry("system/controlDict", "deltaT", "1e-300");
+  expectRefused({"controlDict", "'deltaT'", "1e-12"});
+  reset();
+  c_->setEntry("system/controlDict", "maxCo", "1e-300");
+  expectRefused({"controlDict", "'maxCo'", "a million steps"});
+  reset();
+  c_->setEntry("system/controlDict", "maxDeltaT", "1e-8");
+  expectRefused({"controlDict", "'maxDeltaT'", "below minDeltaT 1e-07", "system/pfemSolution"});
+  reset();
+  c_->setEntry("system/controlDict", "writeInterval", "1e-8");  // adjustableRunTime
+  expectRefused({"controlDict", "'writeInterval'", "below minDeltaT 1e-07"});
+  reset();
+  CaseRunner::write(c_->dir() / "system/pfemSolution",
+                    solution + "\ntimeStepping { minDeltaT 0.01; }\n");
+  expectRefused({"controlDict", "'deltaT'", "0.001 is below minDeltaT 0.01"});
+}
