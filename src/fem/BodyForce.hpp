@@ -42,7 +42,9 @@ class BodyForce {
   const Vector& gravity() const { return gravity_; }
   const std::optional<GroundMotion>& groundMotion() const { return ground_; }
   // An upper bound of |b| at any time: |g| + max |a|.
-  double maxMagnitude() const { return gravity_.norm() + (ground_ ? ground_->maxMagnitude() : 0); }
+  double maxMagnitude() const {
+    return gravity_.stableNorm() + (ground_ ? ground_->maxMagnitude() : 0);
+  }
 
  private:
   Vector gravity_;

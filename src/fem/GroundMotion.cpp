@@ -291,9 +291,9 @@ double GroundMotion::shortestStep() const {
 }
 
 double GroundMotion::maxMagnitude() const {
-  if (kind_ == Kind::harmonic) return amplitude_.norm();
+  if (kind_ == Kind::harmonic) return amplitude_.stableNorm();
   double largest = 0.0;
-  for (const Vector& a : values_) largest = std::max(largest, a.norm());
+  for (const Vector& a : values_) largest = std::max(largest, a.stableNorm());
   return largest;
 }
 

@@ -24,6 +24,7 @@ class SolverBadInput : public ::testing::Test {
     EXPECT_NE(r.exitStatus, 0) << r.output;
     for (const auto& f : fragments)
       EXPECT_NE(r.output.find(f), std::string::npos) << f << "\n" << r.output;
+    EXPECT_EQ(r.output.find("FixedPointIteration"), std::string::npos) << r.output;
     EXPECT_EQ(listTimeFolders(c_->dir()).size(), 1u);
     EXPECT_EQ(CaseRunner::read(c_->dir() / "0" / "pfem.vtu"), zero_);
   }
@@ -85,7 +86,11 @@ TEST_F(SolverBadInput, LaterResultsAreNotOverwrittenUnlessAsked) {
 // triangle at any dt) leaves the start folder as it was instead of rewriting it as "the
 // last good state", and says so; minDeltaT is printed as a number, not as 0.000000.
 TEST_F(SolverBadInput, FailureBeforeTheFirstStepLeavesTheStartFolder) {
-  c_->setEntry("constant/g", "value", "(0 -1e154)");
+  // One iteration never converges from the start's p = 0: every attempt fails, down to
+  // minDeltaT. (It was gravity (0 -1e154), which is refused up front now.)
+  CaseRunner::write(
+      c_->dir() / "system/pfemSolution",
+      CaseRunner::read(c_->dir() / "system/pfemSolution") + "\nnonlinear { maxIterations 1; }\n");
   expectRefused({"time step below minDeltaT 1e-07", "no step was taken",
                  "the start folder 0/ is left as it was"});
 }
@@ -142,7 +147,7 @@ TEST_F(SolverBadInput, ReadOnlyCaseFolder) {
   std::string undo = "chmod u+w '" + dir + "'";
   ASSERT_EQ(std::system(("chmod a-w '" + dir + "'").c_str()), 0);
   if (writable() && std::system(("chattr +i '" + dir + "' 2>/dev/null").c_str()) == 0)
-    undo += "; chattr -i '" + dir + "'";
+    undo = "chattr -i '" + dir + "' && " + undo;
   const bool readOnly = !writable();
   // CaseRunner logs into the case folder, which is read-only: the log goes elsewhere.
   const std::string log = testing::TempDir() + "readOnlyCase.log";
@@ -186,4 +191,29 @@ TEST_F(SolverBadInput, StepsThatCannotMakeProgress) {
   CaseRunner::write(c_->dir() / "system/pfemSolution",
                     solution + "\ntimeStepping { minDeltaT 0.01; }\n");
   expectRefused({"controlDict", "'deltaT'", "0.001 is below minDeltaT 0.01"});
+}
+
+// Issue 12, row 7: physical scales a double holds but the solver's products overflow are
+// refused up front naming the file and key (it was "FixedPointIteration: scale <= 0").
+TEST_F(SolverBadInput, PhysicalScalesTheSolverCannotComputeWith) {
+  const std::string g = CaseRunner::read(c_->dir() / "constant/g");
+  const std::string transport = CaseRunner::read(c_->dir() / "constant/transportProperties");
+  for (const char* value : {"(0 -1e308)", "(0 1e308)", "(1e200 0)", "(0 -1e154)"}) {
+    c_->setEntry("constant/g", "value", value);
+    expectRefused({"constant/g", "'value'", "the gravity (", "outside the range"});
+  }
+  c_->setEntry("constant/g", "value", "(0 -1e20)");
+  expectRefused({"constant/g", "falls its spacing", "minDeltaT"});
+  CaseRunner::write(c_->dir() / "constant/g", g);
+  c_->setEntry("constant/transportProperties", "rho", "[1 -3 0 0 0 0 0] 1e308");
+  expectRefused({"constant/transportProperties", "'water/rho'", "density 1e+308"});
+  c_->setEntry("constant/transportProperties", "rho", "[1 -3 0 0 0 0 0] 1e148");
+  expectRefused({"constant/transportProperties", "'water/rho'", "rho h^2 / dt"});
+  CaseRunner::write(c_->dir() / "constant/transportProperties", transport);
+  c_->setEntry("constant/transportProperties", "mu", "[1 -1 -1 0 0 0 0] 1e308");
+  expectRefused({"constant/transportProperties", "'water/mu'", "viscosity at rest 1e+308"});
+  CaseRunner::write(c_->dir() / "constant/transportProperties", transport);
+  CaseRunner::write(c_->dir() / "constant/groundMotion",
+                    "type harmonic; amplitude (1e200 0); frequency 1;\n");
+  expectRefused({"constant/groundMotion", "largest ground acceleration 1e+200"});
 }

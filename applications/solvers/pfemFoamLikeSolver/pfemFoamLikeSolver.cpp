@@ -27,6 +27,7 @@
 #include "solve/ParticleMotion.hpp"
 #include "solve/PfemSolutionControls.hpp"
 #include "solve/PfemStepSolver.hpp"
+#include "solve/PhysicalScales.hpp"
 #include "solve/TimeStepControl.hpp"
 #include "solve/VolumeCorrection.hpp"
 
@@ -142,6 +143,7 @@ int main(int argc, char** argv) {
     ParticleMotion motion(state, controls.wallClearance, controls.domain);
     WriteSchedule writes(control, state.time, state.timeIndex);
     TimeStepControl timeStep(control, controls.timeStepping);
+    checkPhysicalScales(caseDir, state, transport, bodyForce, control, controls.timeStepping);
     timeStep.restore(state);
     // Each material's meshed area now: kept current by the remeshes and after each step.
     std::vector<double> volumes = materialAreas(state.nodes, state.triangles);
