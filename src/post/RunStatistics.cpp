@@ -69,6 +69,12 @@ void RunStatistics::printSummary(const CaseState& state, int timePrecision,
         "remeshing %+.3e\n",
         audit.names()[m].c_str(), audit.maxDrift(m), audit.finalDrift(m),
         audit.initial()[m] > 0 ? remeshVolumeChange_[m] / audit.initial()[m] : 0.0);
+  for (std::size_t m = 0; m < audit.names().size(); ++m)
+    if (audit.removedFraction(m) > 0)
+      std::printf(
+          "  volume removed %-10s %.3e of V0 left the domain (h^2 per particle); the "
+          "correction aims at V0 less it\n",
+          audit.names()[m].c_str(), audit.removedFraction(m));
   if (volumeCorrection.active())
     for (std::size_t m = 0; m < audit.names().size(); ++m)
       std::printf(

@@ -118,6 +118,9 @@ MotionReport ParticleMotion::move(CaseState& state, double dt) {
     if (!domain_.contains(n.x[i])) {
       keep[i] = false;
       ++report.removed;
+      if (report.removedVolume.empty()) report.removedVolume.assign(n.materialNames.size(), 0.0);
+      if (n.material[i] >= 0 && std::size_t(n.material[i]) < report.removedVolume.size())
+        report.removedVolume[n.material[i]] += n.h[i] * n.h[i];
     }
   }
   if (report.removed > 0) removeNodes(state, keep);

@@ -17,6 +17,9 @@ namespace pfem {
 struct MotionReport {
   std::size_t wallCorrections = 0;  // particles stopped at or pushed off a wall
   std::size_t removed = 0;          // particles that left the domain
+  // Their volume per material, h^2 each (the area a particle of the lattice stands for):
+  // empty when none left.
+  std::vector<double> removedVolume;
 };
 
 class ParticleMotion {

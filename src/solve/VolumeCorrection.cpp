@@ -8,6 +8,7 @@ VolumeCorrection::VolumeCorrection(const VolumeCorrectionControls& controls,
                                    std::vector<double> initialVolumes)
     : controls_(controls),
       initial_(std::move(initialVolumes)),
+      reference_(initial_),
       current_(initial_.size(), 0.0),
       rates_(initial_.size(), 0.0),
       requested_(initial_.size(), 0.0) {}
@@ -21,7 +22,7 @@ const std::vector<double>& VolumeCorrection::dilationRates(const std::vector<dou
   current_ = current;
   for (std::size_t m = 0; m < initial_.size(); ++m)
     rates_[m] = controls_.active && current[m] > 0
-                    ? (initial_[m] - current[m]) / (current[m] * relaxationTime)
+                    ? (reference_[m] - current[m]) / (current[m] * relaxationTime)
                     : 0.0;
   return rates_;
 }
@@ -29,6 +30,12 @@ const std::vector<double>& VolumeCorrection::dilationRates(const std::vector<dou
 void VolumeCorrection::stepAccepted(double dt) {
   for (std::size_t m = 0; m < initial_.size(); ++m)
     if (initial_[m] > 0) requested_[m] += rates_[m] * current_[m] * dt / initial_[m];
+}
+
+void VolumeCorrection::setReference(const std::vector<double>& reference) {
+  if (reference.size() != initial_.size())
+    throw std::logic_error("VolumeCorrection: one reference volume per material expected");
+  reference_ = reference;
 }
 
 }  // namespace pfem

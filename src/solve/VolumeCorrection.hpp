@@ -35,6 +35,9 @@ class VolumeCorrection {
 
   // Call once the step with those rates succeeded: adds s_m V_m dt to the volume asked for.
   void stepAccepted(double dt);
+  // The volumes to aim at from now on: V0 less what left the domain (VolumeAudit::reference),
+  // so that water that left is not replaced (issue 12, row 14).
+  void setReference(const std::vector<double>& reference);
 
   bool active() const { return controls_.active; }
   // Sum over the accepted steps of s_m V_m dt / V0_m: what the correction added (+) or
@@ -43,7 +46,7 @@ class VolumeCorrection {
 
  private:
   VolumeCorrectionControls controls_;
-  std::vector<double> initial_, current_, rates_, requested_;
+  std::vector<double> initial_, reference_, current_, rates_, requested_;
 };
 
 }  // namespace pfem

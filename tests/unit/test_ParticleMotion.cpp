@@ -56,6 +56,9 @@ TEST(ParticleMotion, LeavingTheDomainRemovesTheParticle) {
   ParticleMotion motion(s, 0.05, DomainBox{Vector(-1, -1), Vector(2, 2)});
   const MotionReport r = motion.move(s, 0.1);
   EXPECT_EQ(r.removed, 1u);
+  // Its volume, h^2, for the audit (it leaves the volume correction's reference).
+  ASSERT_EQ(r.removedVolume.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.removedVolume[0], 0.1 * 0.1);
   EXPECT_EQ(s.nodes.size(), 3u);
   EXPECT_EQ(s.wallSegments.size(), 2u);
 }

@@ -37,11 +37,34 @@ TEST(VolumeAudit, DriftIsRelativeToV0AndWrittenAsColumns) {
   std::string header, comment;
   std::getline(in, comment);
   std::getline(in, header);
-  EXPECT_EQ(header, "# time V_water drift_water");
-  double t, v, d;
-  in >> t >> v >> d;
+  EXPECT_EQ(header, "# time V_water drift_water removed_water");
+  double t, v, d, removed;
+  in >> t >> v >> d >> removed;
   EXPECT_DOUBLE_EQ(t, 0.1);
   EXPECT_NEAR(d, 0.01, 1e-9);
+  EXPECT_EQ(removed, 0.0);
+  std::filesystem::remove_all(file.parent_path());
+}
+
+// Issue 12, requirement 4: the volume that left the domain leaves the reference the
+// correction aims at, is written in its column and kept in the time folder for a restart;
+// the drift stays the raw one, from V0.
+TEST(VolumeAudit, VolumeThatLeftIsTakenOutOfTheReference) {
+  const auto file = std::filesystem::temp_directory_path() / "pfemVolumeAuditLeft" / "volume.dat";
+  std::filesystem::remove_all(file.parent_path());
+  VolumeAudit audit(file, {"water", "mud"}, {2.0, 1.0});
+  audit.removed({0.5, 0.0});
+  audit.removed({});  // nothing left in this step
+  EXPECT_EQ(audit.reference(), (std::vector<double>{1.5, 1.0}));
+  EXPECT_DOUBLE_EQ(audit.removedFraction(0), 0.25);
+  audit.record(0.1, {1.5, 1.0});
+  EXPECT_NEAR(audit.finalDrift(0), -0.25, 1e-15);  // raw: what left shows in the drift
+  CaseState state;
+  audit.save(state);
+  VolumeAudit restarted(file, {"water", "mud"}, {9.0, 9.0});
+  restarted.restore(state);
+  EXPECT_EQ(restarted.reference(), audit.reference());
+  EXPECT_EQ(state.solverState.count("removedVolume.mud"), 0u);  // nothing left: no key
   std::filesystem::remove_all(file.parent_path());
 }
 

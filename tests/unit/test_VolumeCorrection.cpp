@@ -32,6 +32,20 @@ TEST(VolumeCorrection, NothingWhereTheVolumeIsRightOrGoneOrWhenInactive) {
   EXPECT_FALSE(off.active());
 }
 
+// Water that left the domain is not replaced: the correction aims at the reference it is
+// given (V0 less what left), and still counts what it asks for against V0.
+TEST(VolumeCorrection, AimsAtTheReferenceNotAtV0) {
+  VolumeCorrectionControls controls;
+  controls.relaxationSteps = 1;
+  VolumeCorrection correction(controls, {2.0});
+  correction.setReference({1.0});
+  EXPECT_EQ(correction.dilationRates({1.0}, 1e-3)[0], 0.0);  // half left: nothing to undo
+  EXPECT_NEAR(correction.dilationRates({0.9}, 1e-3)[0], 0.1 / (0.9 * 1e-3), 1e-9);
+  correction.stepAccepted(1e-3);
+  EXPECT_NEAR(correction.requested(0), 0.1 / 2.0, 1e-12);
+  EXPECT_THROW(correction.setReference({1.0, 2.0}), std::logic_error);
+}
+
 TEST(VolumeCorrection, ReadFromPfemSolutionWithChecks) {
   const auto read = [](const std::string& text) {
     return PfemSolutionControls::read(Dictionary::fromString(text, "pfemSolution"));

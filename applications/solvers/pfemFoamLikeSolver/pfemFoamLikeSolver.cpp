@@ -154,6 +154,7 @@ int main(int argc, char** argv) {
         control.functions,
         FunctionContext{caseDir, startName, state.nodes.materialNames, state.nodes.patchNames});
     VolumeCorrection volumeCorrection(controls.volumeCorrection, audit.initial());
+    volumeCorrection.setReference(audit.reference());  // less what left before a restart
     AdaptiveStep step(stepSolver, timeStep, volumeCorrection, remesher, bodyForce);
     SolverOutput output(caseDir, control.timePrecision, remesher, timeStep, audit, functions);
     RunStatistics statistics(state.nodes.materialNames.size(), state.time, wall);
@@ -186,6 +187,10 @@ int main(int argc, char** argv) {
                          " (lower maxCo or check the material parameters and gravity)");
       }
       const MotionReport moved = motion.move(state, solved.dt);
+      if (!moved.removedVolume.empty()) {  // what left is not to be replaced
+        audit.removed(moved.removedVolume);
+        volumeCorrection.setReference(audit.reference());
+      }
       state.time = timeStep.stepEnd(state.time);
       ++state.timeIndex;
       statistics.stepTaken(solved, moved);
