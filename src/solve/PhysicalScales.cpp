@@ -97,7 +97,8 @@ void checkPhysicalScales(const std::filesystem::path& caseDir, const CaseState& 
     const std::string& phase = material.name;
     const double rho = material.law->density();
     std::vector<double> history(material.law->historySize(), 0.0), updated(history.size());
-    const double eta = material.law->viscosity(Tensor::Zero(), 0.0, dtMax, history, updated);
+    const double eta =
+        material.law->evaluate(Tensor::Zero(), 0.0, 0.0, dtMax, history, updated).viscosity;
     const std::string rhoKey = phase + "/rho", muKey = phase + "/mu";
     if (!inRange(rho)) refuse(transportFile, rhoKey, "the density", rho, "kg/m^3", "");
     if (!inRange(eta)) refuse(transportFile, muKey, "the viscosity at rest", eta, "Pa s", "");
