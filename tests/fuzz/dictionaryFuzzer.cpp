@@ -36,6 +36,7 @@
 
 #include "core/CaseState.hpp"
 #include "core/InputError.hpp"
+#include "fem/GroundMotion.hpp"
 #include "geometry/Scene.hpp"
 #include "io/Dictionary.hpp"
 #include "io/Gravity.hpp"
@@ -375,6 +376,8 @@ void readAs(const SeedFile& seed, const std::string& text, const Options& option
     TransportProperties::read(dict);
   } else if (file == "g") {
     readGravity(dict);
+  } else if (file == "groundMotion") {  // in the corpus once a tutorial shakes
+    GroundMotion::read(dict);
   } else if (file == "blockPfemMeshDict") {
     const Scene scene = Scene::read(dict, seed.materialNames);
     scene.checkArrangement();
