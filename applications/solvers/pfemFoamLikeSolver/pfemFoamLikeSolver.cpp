@@ -27,6 +27,7 @@
 #include "solve/ParticleMotion.hpp"
 #include "solve/PfemSolutionControls.hpp"
 #include "solve/PfemStepSolver.hpp"
+#include "solve/PhysicalScales.hpp"
 #include "solve/TimeStepControl.hpp"
 #include "solve/VolumeCorrection.hpp"
 
@@ -119,7 +120,8 @@ int main(int argc, char** argv) {
     const StepSettings stepSettings = StepSettings::read(pfemSolution);
     const TransportProperties transport = TransportProperties::read(
         Dictionary::fromFile(caseDir / "constant" / "transportProperties"));
-    const BodyForce bodyForce = BodyForce::read(Dictionary::fromFile(caseDir / "constant" / "g"));
+    const BodyForce bodyForce = BodyForce::read(caseDir);
+    checkCaseWritable(caseDir);  // a read-only case fails here, not at the first write
     // A killed run's leftovers go first, so that the start folder is chosen among whole ones.
     for (const std::string& line : cleanLeftoversOfKilledRuns(caseDir))
       std::printf("pfemFoamLikeSolver: %s\n", line.c_str());
@@ -141,6 +143,7 @@ int main(int argc, char** argv) {
     ParticleMotion motion(state, controls.wallClearance, controls.domain);
     WriteSchedule writes(control, state.time, state.timeIndex);
     TimeStepControl timeStep(control, controls.timeStepping);
+    checkPhysicalScales(caseDir, state, transport, bodyForce, control, controls.timeStepping);
     timeStep.restore(state);
     // Each material's meshed area now: kept current by the remeshes and after each step.
     std::vector<double> volumes = materialAreas(state.nodes, state.triangles);
@@ -151,6 +154,7 @@ int main(int argc, char** argv) {
         control.functions,
         FunctionContext{caseDir, startName, state.nodes.materialNames, state.nodes.patchNames});
     VolumeCorrection volumeCorrection(controls.volumeCorrection, audit.initial());
+    volumeCorrection.setReference(audit.reference());  // less what left before a restart
     AdaptiveStep step(stepSolver, timeStep, volumeCorrection, remesher, bodyForce);
     SolverOutput output(caseDir, control.timePrecision, remesher, timeStep, audit, functions);
     RunStatistics statistics(state.nodes.materialNames.size(), state.time, wall);
@@ -183,6 +187,10 @@ int main(int argc, char** argv) {
                          " (lower maxCo or check the material parameters and gravity)");
       }
       const MotionReport moved = motion.move(state, solved.dt);
+      if (!moved.removedVolume.empty()) {  // what left is not to be replaced
+        audit.removed(moved.removedVolume);
+        volumeCorrection.setReference(audit.reference());
+      }
       state.time = timeStep.stepEnd(state.time);
       ++state.timeIndex;
       statistics.stepTaken(solved, moved);
