@@ -242,7 +242,8 @@ struct PfemStepSolver::Impl {
       const double limitedSlope =
           std::max(stress.viscositySlope, -(1.0 - minTangentFraction) * stress.viscosity / rate);
       elementTangentSlope[e] =
-          rate > 0 && rate * stress.viscosity > 1e-12 * std::abs(stress.viscositySlope)
+          withTangent && rate > 0 &&
+                  rate * stress.viscosity > 1e-12 * std::abs(stress.viscositySlope)
               ? 4.0 * limitedSlope / rate
               : 0.0;
     }
@@ -357,6 +358,9 @@ struct PfemStepSolver::Impl {
   // around this value, and falls with it on finer cases, where factorizing is dearer.
   static constexpr double slowContraction = 0.3;
   static constexpr double minTangentFraction = 0.3;
+  // Whether M carries the viscosity's tangent (the first attempt of a step; the retry of a
+  // failed one goes without, see solve()).
+  bool withTangent = true;
   static constexpr double dtChangeForRefactorization = 0.1;
 
   // G(y) = y + M^-1 (f(x(y)) - A(x(y)) y) with x(y) = x^n + dt u(y); M = A(x(y)) when it is
@@ -579,13 +583,19 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
     m.previousUpdate = 0.0;
     m.mapFailure.clear();
     if (attempt > 0) m.iterate = plainGuess;
+    m.withTangent = attempt == 0;
     result = m.fixedPoint.solve(m.iterate, m.scale, map, depth, m.settings.tolerance,
                                 m.settings.maxIterations, &m.mapFailure);
     iterations += result.iterations;
     // A failure may be the fault of the extrapolated guess (it can invert a sliver at the
     // free surface before the iteration starts) or of a matrix factorized at an earlier
-    // step: try once more from (u^n, p^n) with a fresh factorization.
-    if (result.converged || (attempt == 0 && !extrapolated && m.freshThisStep)) break;
+    // step: try once more from (u^n, p^n) with a fresh factorization. With a
+    // state-dependent viscosity the retry also leaves the tangent out of M: the secant
+    // (Picard) iteration converges more slowly but where the tangent's may swing between
+    // plug and flow.
+    if (result.converged ||
+        (attempt == 0 && !extrapolated && m.freshThisStep && !m.laws.anyNonlinear()))
+      break;
   }
   result.iterations = iterations;
   report.factorizations = m.factorizations;
