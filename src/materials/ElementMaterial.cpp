@@ -4,6 +4,29 @@
 
 namespace pfem {
 
+double elementDensity(std::span<const int> laws, std::span<const double> densities) {
+  const std::size_t count = laws.size();
+  if (count == 0 || densities.size() != count)
+    throw std::logic_error("elementDensity: one density per particle, at least one particle");
+  bool mixed = false;
+  for (std::size_t k = 1; k < count; ++k) mixed = mixed || laws[k] != laws[0];
+  if (!mixed) {  // one material: the mean of its particles, as it always was
+    double sum = 0.0;
+    for (double rho : densities) sum += rho;
+    return sum / count;
+  }
+  double sum = 0.0;
+  int materials = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    bool seen = false;
+    for (std::size_t j = 0; j < k; ++j) seen = seen || laws[j] == laws[k];
+    if (seen) continue;
+    sum += densities[k];
+    ++materials;
+  }
+  return sum / materials;
+}
+
 StressResponse elementStress(std::span<const int> laws, std::span<const StressResponse> responses) {
   const std::size_t count = laws.size();
   if (count == 0 || responses.size() != count)

@@ -20,6 +20,9 @@
 
 namespace pfem {
 
+// laws[k]: the law index of particle k of the element; densities[k]: its law's density.
+double elementDensity(std::span<const int> laws, std::span<const double> densities);
+
 // laws[k]: the law index of particle k of the element; responses[k]: its law's response.
 StressResponse elementStress(std::span<const int> laws, std::span<const StressResponse> responses);
 

@@ -154,13 +154,14 @@ struct PfemStepSolver::Impl {
       if (count == 0)
         throw std::logic_error("PfemStepSolver: triangle " + std::to_string(e) +
                                " has wall nodes only");
-      double rho = 0.0;
+      std::array<double, 3> density;
       for (int k = 0; k < count; ++k) {
-        rho += laws[law[k]].density();
+        density[k] = laws[law[k]].density();
         if (!laws.anyNonlinear())
           response[k] = laws[law[k]].evaluate(Tensor::Zero(), 0.0, 0.0, 0.0, {}, {});
       }
-      elementDensity[e] = rho / count;
+      elementDensity[e] =
+          pfem::elementDensity({law.data(), std::size_t(count)}, {density.data(), std::size_t(count)});
       if (!laws.anyNonlinear())
         elementViscosity[e] =
             elementStress({law.data(), std::size_t(count)}, {response.data(), std::size_t(count)})

@@ -40,3 +40,20 @@ TEST(ElementMaterial, WithoutMajorityTheMeanOfAll) {
   const std::array<int, 1> one{1};
   EXPECT_EQ(elementStress(one, std::span(r).subspan(1)).viscosity, 3.0);
 }
+
+// The density of an element is the mean of its materials', each counted once: both
+// triangles of a lattice cell on an interface between rows (two particles of one material
+// and one of the other, in turn) get the same density, which a continuous pressure can
+// balance.
+TEST(ElementMaterial, DensityIsTheMeanOfTheMaterialsPresent) {
+  const std::array<int, 3> one{0, 0, 0};
+  const std::array<double, 3> water{1000, 1000, 1000};
+  EXPECT_EQ(elementDensity(one, water), 1000);
+  const std::array<int, 3> twoSlide{1, 1, 0}, twoWater{0, 1, 0};
+  const std::array<double, 3> a{2000, 2000, 1000}, b{1000, 2000, 1000};
+  EXPECT_EQ(elementDensity(twoSlide, a), 1500);
+  EXPECT_EQ(elementDensity(twoWater, b), 1500);
+  const std::array<int, 2> wallAndTwo{0, 1};
+  const std::array<double, 2> c{1000, 2000};
+  EXPECT_EQ(elementDensity(wallAndTwo, c), 1500);
+}
