@@ -6,16 +6,18 @@
 // * The slip law. The wall shear stress under the mass is taken from the mass's momentum
 //   balance along the slope, tau_nt = M (g sin(theta) - dU/dt) / L_wet (M its mass, U its
 //   mean velocity, L_wet the wetted length of the plane), which needs neither the slip law
-//   nor the element stresses (the P1 stress of the wall triangles is a first-order value
-//   at their centroids, a few per cent low at H/10). The slip speed is the mean tangential
-//   velocity of the wetted wall nodes, each weighted by its half of the wetted segments (the
-//   share its friction has in the solver). With every wetted node slipping, the integrated
-//   slip law is then exactly u_b = beta (tau_nt - tau0): what is left is the central
-//   difference of U over the writes, 0.025 s apart, the momentum exchanged at remeshes, and
-//   the wetted length, which grows in steps of h as the mass spreads: its end segments,
-//   half under the mass, make a single time's tau_nt uncertain by about h / L_wet = 1.4 to
-//   2% at H/10. So the test asks for 2% of the mean over the writes from t = 0.15 to
-//   0.475 s (measured 0.1%) and 3% at each of them (measured 2.3% at worst).
+//   nor the element stresses (the P1 stress of a wall triangle is the one at its centroid,
+//   a first-order value at the wall, and scatters by +-20% from step to step in this mass).
+//   The slip speed u_b is the mean tangential velocity of the wetted wall nodes, each
+//   weighted by its half of the wetted segments (the share of the lumped friction it has in
+//   the solver), so that the solver's friction on the plane is (u_b / beta + tau0) L_wet
+//   while every wetted node slips; if that is the force the mass feels, u_b = beta (tau_nt -
+//   tau0). What the comparison leaves besides is the central difference of U over the
+//   writes, 0.025 s apart, the momentum exchanged at remeshes, and the wetted length, which
+//   grows in steps of h as the mass spreads: its end segments, half under the mass, make a
+//   single time's tau_nt uncertain by about h / L_wet = 1.3 to 2% at H/10. So the test asks for 2%
+//   of the mean over the writes from t = 0.15 to 0.475 s (measured +0.05%) and 3% at each of them
+//   (measured 2.3% at worst).
 // * The slip run's mass moves faster (mean speed and travel of its centroid).
 // * The trail: with noSlip the bed keeps material where the mass started; with slip the
 //   whole mass leaves (README, "The trail").
@@ -98,26 +100,29 @@ std::vector<Snapshot> run(const std::string& tag, const std::string& bed) {
   return snapshots;
 }
 
-class InclinedPlaneSlip : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    slip_ = run("-slip", "type slip; beta 2e-3; tau0 100;");
-    noSlip_ = run("-noSlip", "type noSlip;");
-  }
-  static inline std::vector<Snapshot> slip_, noSlip_;
-};
+// Each run once per test process (ctest runs each test in its own): the slip law needs the
+// slip run, the comparison both.
+const std::vector<Snapshot>& slipRun() {
+  static const std::vector<Snapshot> snapshots = run("-slip", "type slip; beta 2e-3; tau0 100;");
+  return snapshots;
+}
+const std::vector<Snapshot>& noSlipRun() {
+  static const std::vector<Snapshot> snapshots = run("-noSlip", "type noSlip;");
+  return snapshots;
+}
 
 }  // namespace
 
-TEST_F(InclinedPlaneSlip, SlipSpeedIsBetaTimesTheWallShearStressAboveTau0) {
-  ASSERT_GE(slip_.size(), 20u);
+TEST(InclinedPlaneSlip, SlipSpeedIsBetaTimesTheWallShearStressAboveTau0) {
+  const std::vector<Snapshot>& slip = slipRun();
+  ASSERT_GE(slip.size(), 20u);
   int checked = 0;
   double worst = 0, slipSum = 0, lawSum = 0;
-  for (std::size_t k = 1; k + 1 < slip_.size(); ++k) {
-    const Snapshot& s = slip_[k];
+  for (std::size_t k = 1; k + 1 < slip.size(); ++k) {
+    const Snapshot& s = slip[k];
     if (s.time < 0.15 - 1e-9) continue;  // the first 0.1 s: U(t) bends too fast for the writes
     const double dUdt =
-        (slip_[k + 1].meanU - slip_[k - 1].meanU) / (slip_[k + 1].time - slip_[k - 1].time);
+        (slip[k + 1].meanU - slip[k - 1].meanU) / (slip[k + 1].time - slip[k - 1].time);
     const double tauNt = rho * s.area * (gAlongSlope - dUdt) / s.wetted;
     const double law = beta * (tauNt - tau0);
     const double error = (s.slipSpeed - law) / law;
@@ -139,25 +144,23 @@ TEST_F(InclinedPlaneSlip, SlipSpeedIsBetaTimesTheWallShearStressAboveTau0) {
   EXPECT_LT(worst, 0.03);
 }
 
-TEST_F(InclinedPlaneSlip, TheSlipRunsMassMovesFaster) {
-  ASSERT_FALSE(slip_.empty());
-  ASSERT_FALSE(noSlip_.empty());
-  const Snapshot &s = slip_.back(), &n = noSlip_.back();
+// The slip run's mass moves faster: its mean speed and the travel of its centroid.
+//
+// The trail, where the mass started, on its upstream eighth (0 <= x <= 0.05 m): the noSlip
+// run leaves at least a row of particles there, trailEnd / h of them (its base is held by
+// the plane while the mass shears over it); the slip run leaves none, its tail at least h
+// beyond.
+TEST(InclinedPlaneSlip, SlipRunMovesFasterAndLeavesNoTrailWhereNoSlipDoes) {
+  const std::vector<Snapshot>&slip = slipRun(), &noSlip = noSlipRun();
+  ASSERT_FALSE(slip.empty());
+  ASSERT_FALSE(noSlip.empty());
+  const Snapshot &s = slip.back(), &n = noSlip.back();
   std::printf(
       "t %.3g: mean speed slip %.4f, noSlip %.4f m/s; centroid travel slip %.4f, noSlip "
       "%.4f m\n",
-      s.time, s.meanU, n.meanU, s.centre - slip_.front().centre, n.centre - noSlip_.front().centre);
+      s.time, s.meanU, n.meanU, s.centre - slip.front().centre, n.centre - noSlip.front().centre);
   EXPECT_GT(s.meanU, n.meanU);
-  EXPECT_GT(s.centre - slip_.front().centre, n.centre - noSlip_.front().centre);
-}
-
-// Where the mass started, its upstream eighth (0 <= x <= 0.05 m): the noSlip run leaves at
-// least a layer of particles there, trailEnd / h of them (its bottom is held by the plane:
-// the mass shears over it); the slip run leaves none, its tail at least h beyond.
-TEST_F(InclinedPlaneSlip, NoSlipLeavesATrailWhereTheSlipRunLeavesNone) {
-  ASSERT_FALSE(slip_.empty());
-  ASSERT_FALSE(noSlip_.empty());
-  const Snapshot &s = slip_.back(), &n = noSlip_.back();
+  EXPECT_GT(s.centre - slip.front().centre, n.centre - noSlip.front().centre);
   std::printf(
       "t %.3g: particles on 0 <= x <= %.3g m: noSlip %d, slip %d; tails at %.4f and "
       "%.4f m\n",

@@ -2,10 +2,11 @@
 # Run with Debian's python3 (numpy, matplotlib, vtk):
 #     /usr/bin/python3 plotInclinedPlaneSlip.py [tutorial folder holding noSlip/ and slip/]
 # From the last time folder of each run: the velocity profile across the mass at its centre
-# (inclinedPlaneSlip_profiles.png, the paper's fig. 2), the particles on the plane
-# (inclinedPlaneSlip_particles.png, fig. 3), and the check of the slip law, the slip speed
-# against beta (tau_nt - tau0) with tau_nt the wall shear stress that holds the mass
-# (its momentum balance, README "The slip law").
+# (inclinedPlaneSlip_profiles.png, the paper's fig. 2) and the particles on the plane
+# (inclinedPlaneSlip_particles.png, fig. 3, with the count of those left where the mass
+# started); from every time folder of the slip run, the check of the slip law: the slip
+# speed against beta (tau_nt - tau0), tau_nt the wall shear stress that holds the mass back
+# (its momentum balance; README, "The slip law"). Prints the check's table.
 import os
 import re
 import sys
