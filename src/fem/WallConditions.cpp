@@ -182,6 +182,10 @@ SlipBoundary WallConditions::slipBoundary(const Nodes& nodes,
   return boundary;
 }
 
+bool WallConditions::hasFriction(const Nodes& nodes, int a, int b) const {
+  return frictionSegments_.contains(ordered(nodes.id[a], nodes.id[b]));
+}
+
 void WallConditions::startArrivingSlipNodes(Nodes& nodes, const std::vector<Triangle>& triangles,
                                             const std::vector<NodeConstraint>& constraints) const {
   if (!anySlip_) return;

@@ -169,6 +169,10 @@ class WallConditions {
   SlipBoundary slipBoundary(const Nodes& nodes, const std::vector<Triangle>& triangles,
                             const std::vector<NodeConstraint>& constraints) const;
 
+  // Whether the wall segment between nodes a and b carries the slip law's friction (its
+  // ends on patches with friction; slipBoundary lumps it onto their rotated ends).
+  bool hasFriction(const Nodes& nodes, int a, int b) const;
+
   // A slip wall node that the mesh has just reached carries u = 0 (a dry wall node is at
   // rest), which is not the velocity of the fluid arriving there: such a node (rotated in
   // `constraints`, in a triangle, with u = 0) takes the tangential part of the mean

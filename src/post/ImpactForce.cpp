@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <unordered_set>
 
@@ -30,8 +31,12 @@ Tensor strainRateOf(const Nodes& nodes, const Triangle& t) {
 }  // namespace
 
 WallForce forceOnWall(const CaseState& state, const TriangleViscosity& viscosity,
-                      const std::function<bool(std::size_t segment)>& selected) {
+                      const std::function<bool(std::size_t segment)>& selected,
+                      const fem::WallConditions* walls) {
   const Nodes& nodes = state.nodes;
+  // The nodes whose tangential traction their wall condition gives: the rotated ones.
+  std::vector<fem::NodeConstraint> constraints;
+  if (walls && walls->anySlip()) constraints = walls->constraints(nodes);
   std::unordered_set<std::uint64_t> wanted;
   for (std::size_t s = 0; s < state.wallSegments.size(); ++s)
     if (selected(s)) wanted.insert(edgeKey(state.wallSegments[s][0], state.wallSegments[s][1]));
@@ -52,7 +57,30 @@ WallForce forceOnWall(const CaseState& state, const TriangleViscosity& viscosity
       // tau = 2 eta D(u) of the triangle.
       const Tensor tau = 2.0 * viscosity(e) * strainRateOf(nodes, t);
       const Vector pressureForce = 0.5 * (nodes.p[a] + nodes.p[b]) * length * normal;
-      const Vector viscousForce = -length * (tau * normal);
+      Vector viscousForce = -length * (tau * normal);
+      if (!constraints.empty() &&
+          (constraints[std::size_t(a)].isRotated() || constraints[std::size_t(b)].isRotated())) {
+        // Each end's half of the tangential part: the slip law's friction at a slip node (the
+        // fluid drags the wall along its slip, c(u_t) u_t per length), none at a freeSlip
+        // node, the element stress's at a held one.
+        const bool friction = walls->hasFriction(nodes, a, b);
+        const Vector along = edge / length;
+        const double elementTangential = viscousForce.dot(along);
+        viscousForce -= elementTangential * along;
+        for (const int v : {a, b}) {
+          const fem::NodeConstraint& c = constraints[std::size_t(v)];
+          if (!c.isRotated()) {
+            viscousForce += 0.5 * elementTangential * along;
+            continue;
+          }
+          const Vector tangent(-c.normal.y(), c.normal.x());
+          const fem::SlipLaw* law = (*walls)[nodes.patch[v]].friction();
+          if (friction && law) {
+            const double slip = nodes.u[v].dot(tangent);
+            viscousForce += 0.5 * length * law->coefficient(slip) * slip * tangent;
+          }
+        }
+      }
       result.pressure += pressureForce;
       result.viscous += viscousForce;
       result.wettedLength += length;
@@ -129,6 +157,9 @@ ImpactForce::ImpactForce(const std::string& name, const Dictionary& dict,
     segments_ = std::make_pair(int(range[0]), int(range[1]));
   }
   if (const Dictionary* box = dict.findDict("box")) box_ = readBox(*box);
+  const auto wallConditions = context.caseDir / "constant" / "wallConditions";
+  if (std::filesystem::exists(wallConditions))
+    wallConditionsDict_ = Dictionary::fromFile(wallConditions);
   if (dict.found("width")) {
     width_ = dict.get<double>("width");
     if (!(*width_ > 0) || !std::isfinite(*width_))
@@ -193,11 +224,14 @@ void ImpactForce::open(const CaseState& state, const std::vector<bool>& selected
 }
 
 void ImpactForce::execute(const CaseState& state) {
+  // The walls never move: their conditions, built once, hold for every step and folder.
+  if (wallConditionsDict_ && !walls_)
+    walls_ = fem::WallConditions::read(&*wallConditionsDict_, state);
   // Only the wetted triangles of the selected segments are asked for their viscosity.
   const std::vector<bool> selected = selection(state);
   const WallForce force = forceOnWall(
       state, [&](std::size_t e) { return triangleViscosity(state, transport_, e); },
-      [&](std::size_t k) { return selected[k]; });
+      [&](std::size_t k) { return selected[k]; }, walls_ ? &*walls_ : nullptr);
   if (!file_) open(state, selected, force);
   const Vector n = *normal_, t(n.y(), -n.x());
   last_ = force.total;

@@ -11,12 +11,23 @@
 // itself: for water at rest it gives the hydrostatic force exactly, and it needs only what a
 // time folder holds (positions, u, p, the mesh), so the solver's function object and the
 // utility on written folders compute the same number. Per unit out-of-plane width [N/m].
+//
+// On a slip or freeSlip patch (constant/wallConditions) the tangential traction is the one
+// the solver applies there, not the element stress's: the slip law's lumped friction
+// (fem/WallConditions.hpp, SlipLaw), c(u_t) u_t on half of each wetted segment at each slip
+// node, along the node's wall tangent (none on freeSlip). That is the consistent traction
+// of the discrete solution on such a wall: the momentum equations of the mass feel exactly
+// it, where the P1 stress of a wall triangle is the one at its centroid, a first-order value
+// at the wall (5% low for a film at 10 elements across). A held node of such a patch (a
+// corner) and noSlip patches keep the element stress; the normal part is always the
+// pressure and the element stress.
 #include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "core/CaseState.hpp"
+#include "fem/WallConditions.hpp"
 #include "geometry/Polygon.hpp"
 #include "materials/TransportProperties.hpp"
 #include "post/DataFile.hpp"
@@ -37,9 +48,12 @@ struct WallForce {
 using TriangleViscosity = std::function<double(std::size_t triangle)>;
 
 // Sums over the wall segments (indices into state.wallSegments) for which `selected` is
-// true; `viscosity` is asked only for the triangles on those segments.
+// true; `viscosity` is asked only for the triangles on those segments. With `walls`, the
+// tangential traction at the slip and freeSlip nodes of a segment is their condition's
+// (see above); without, every segment's is the element stress's.
 WallForce forceOnWall(const CaseState& state, const TriangleViscosity& viscosity,
-                      const std::function<bool(std::size_t segment)>& selected);
+                      const std::function<bool(std::size_t segment)>& selected,
+                      const fem::WallConditions* walls = nullptr);
 
 // The patch a wall segment belongs to: its nodes' patch, the later one where they differ (a
 // wall's first node may be the corner node of an earlier wall, which owns it).
@@ -90,6 +104,8 @@ class ImpactForce : public FunctionObject {
   std::optional<double> width_;
   std::optional<Vector> normal_;
   TransportProperties transport_;
+  std::optional<Dictionary> wallConditionsDict_;  // constant/wallConditions, if the case has it
+  std::optional<fem::WallConditions> walls_;      // from it and the walls, at the first step
   std::unique_ptr<DataFile> file_;  // opened at the first step, when the normal is known
   Vector last_ = Vector::Zero();
   double lastTime_ = 0, largest_ = 0, timeOfLargest_ = 0;
