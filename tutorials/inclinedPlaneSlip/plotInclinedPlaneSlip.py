@@ -92,8 +92,15 @@ last = {run: history[run][-1] for run in runs}
 # The slip law at each write from t = 0.15 s on (README, "The slip law"): the wall shear
 # stress under the mass is what holds it back, its weight along the slope less its rate of
 # change of momentum (dU/dt by central differences of the writes), over the wetted length.
+# The friction the solver applied, for comparison: the bedForce function's Ft at the write
+# (impactForce: on a slip wall, the slip law's traction) over the wetted length.
+applied = {}
+for name in sorted(os.listdir(f"{here}/slip/postProcessing/bedForce")):
+    for row in np.loadtxt(f"{here}/slip/postProcessing/bedForce/{name}/force.dat", ndmin=2):
+        applied[round(row[0], 9)] = row[4]
 print("inclinedPlaneSlip, the slip run: slip speed u_b against beta (tau_nt - tau0)")
-print("   t [s]   U [m/s]  dU/dt    L_wet [m]  tau_nt [Pa]  u_b [m/s]  law [m/s]  difference")
+print("   t [s]   U [m/s]  dU/dt    L_wet [m]  tau_nt [Pa]  u_b [m/s]  law [m/s]  difference"
+      "  impactForce Ft/L_wet [Pa]")
 slips, laws = [], []
 h = history["slip"]
 for k in range(1, len(h) - 1):
@@ -107,8 +114,9 @@ for k in range(1, len(h) - 1):
     law = beta * (tau_nt - tau0)
     slips.append(u_b)
     laws.append(law)
+    ft = applied.get(round(s["time"], 9), np.nan) / wetted
     print(f"  {s['time']:6.3f}  {s['U']:7.4f}  {dUdt:+7.3f}  {wetted:8.4f}  {tau_nt:10.1f}  "
-          f"{u_b:9.4f}  {law:9.4f}  {100 * (u_b - law) / law:+6.2f}%")
+          f"{u_b:9.4f}  {law:9.4f}  {100 * (u_b - law) / law:+6.2f}%     {ft:10.1f}")
 slips, laws = np.array(slips), np.array(laws)
 print(f"  mean over {len(slips)} writes: u_b {slips.mean():.4f} m/s, beta (tau_nt - tau0) "
       f"{laws.mean():.4f} m/s, difference {100 * (slips.mean() / laws.mean() - 1):+.2f}%; "
