@@ -45,6 +45,7 @@ struct Snapshot {
   double wetted = 0, slipSpeed = 0;      // L_wet, the length-weighted mean wall-node speed
   double centre = 0, tail = 0;           // the mean and smallest x of the particles
   int onTrail = 0;                       // particles with x <= trailEnd
+  double applied = NAN;  // bedForce's Ft (impactForce: the slip law's friction) [N/m]
 };
 
 Snapshot snapshot(const CaseState& s) {
@@ -94,9 +95,13 @@ std::vector<Snapshot> run(const std::string& tag, const std::string& bed) {
   EXPECT_EQ(c.run("blockPfemMesh").exitStatus, 0);
   const auto solver = c.run("pfemFoamLikeSolver");
   EXPECT_EQ(solver.exitStatus, 0) << solver.output;
+  const auto force = CaseRunner::table(c.dir() / "postProcessing/bedForce/0/force.dat");
   std::vector<Snapshot> snapshots;
-  for (const TimeFolder& folder : listTimeFolders(c.dir()))
+  for (const TimeFolder& folder : listTimeFolders(c.dir())) {
     snapshots.push_back(snapshot(readTimeFolder(folder.path)));
+    for (const auto& row : force)
+      if (std::abs(row[0] - folder.value) < 1e-9) snapshots.back().applied = row[4];
+  }
   return snapshots;
 }
 
@@ -117,7 +122,7 @@ TEST(InclinedPlaneSlip, SlipSpeedIsBetaTimesTheWallShearStressAboveTau0) {
   const std::vector<Snapshot>& slip = slipRun();
   ASSERT_GE(slip.size(), 20u);
   int checked = 0;
-  double worst = 0, slipSum = 0, lawSum = 0;
+  double worst = 0, slipSum = 0, lawSum = 0, worstApplied = 0;
   for (std::size_t k = 1; k + 1 < slip.size(); ++k) {
     const Snapshot& s = slip[k];
     if (s.time < 0.15 - 1e-9) continue;  // the first 0.1 s: U(t) bends too fast for the writes
@@ -131,6 +136,11 @@ TEST(InclinedPlaneSlip, SlipSpeedIsBetaTimesTheWallShearStressAboveTau0) {
         "beta (tau_nt - tau0) %.4f m/s (%+.2f%%)\n",
         s.time, s.meanU, dUdt, s.wetted, tauNt, s.slipSpeed, law, 100 * error);
     worst = std::max(worst, std::abs(error));
+    const double applied = s.applied / (tauNt * s.wetted) - 1;
+    std::printf(
+        "  the friction applied (bedForce): %.1f N/m, %+.2f%% of M (g sin(theta) - dU/dt)\n",
+        s.applied, 100 * applied);
+    worstApplied = std::max(worstApplied, std::isnan(applied) ? INFINITY : std::abs(applied));
     slipSum += s.slipSpeed;
     lawSum += law;
     ++checked;
@@ -142,6 +152,9 @@ TEST(InclinedPlaneSlip, SlipSpeedIsBetaTimesTheWallShearStressAboveTau0) {
   EXPECT_GE(checked, 12);
   EXPECT_NEAR(slipSum / lawSum, 1.0, 0.02);
   EXPECT_LT(worst, 0.03);
+  // The same comparison as a force: bedForce's Ft, the friction the solver applied, is the
+  // force that holds the mass back.
+  EXPECT_LT(worstApplied, 0.03);
 }
 
 // The slip run's mass moves faster: its mean speed and the travel of its centroid.
