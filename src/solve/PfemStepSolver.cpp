@@ -160,8 +160,8 @@ struct PfemStepSolver::Impl {
         if (!laws.anyNonlinear())
           response[k] = laws[law[k]].evaluate(Tensor::Zero(), 0.0, 0.0, 0.0, {}, {});
       }
-      elementDensity[e] =
-          pfem::elementDensity({law.data(), std::size_t(count)}, {density.data(), std::size_t(count)});
+      elementDensity[e] = pfem::elementDensity({law.data(), std::size_t(count)},
+                                               {density.data(), std::size_t(count)});
       if (!laws.anyNonlinear())
         elementViscosity[e] =
             elementStress({law.data(), std::size_t(count)}, {response.data(), std::size_t(count)})
