@@ -29,8 +29,7 @@ void runCase(CaseRunner& c) {
 // the particles of the shared side of the two bodies belong to the deposit, which puts the
 // interface of the mesh h/2 above that of the dictionary, +h/2 (rho_s - rho_w) g / p_bed =
 // +0.62% here (+1.24% at h = 0.01). Nothing moves faster than 1e-3 m/s, a thousandth of
-// sqrt(g h) for the 0.3 m column and a spacing in 5 s. (The force, not the pressure: the
-// deposit creeps, and its pressure is some 5% above hydrostatic; see the tutorial's README.)
+// sqrt(g h) for the 0.3 m column and a spacing in 5 s.
 TEST(SubmergedLandslide, ADepositUnderStillWaterStaysAtRest) {
   CaseRunner c("submergedLandslide/atRest");
   c.setEntry("system/blockPfemMeshDict", "spacing", "0.005");
