@@ -236,3 +236,12 @@ TEST_F(SolverBadInput, PhysicalScalesTheSolverCannotComputeWith) {
                     "type harmonic; amplitude (1e200 0); frequency 1;\n");
   expectRefused({"constant/groundMotion", "largest ground acceleration 1e+200"});
 }
+
+// A friction angle of 90 degrees or more has no yield stress (tan phi is infinite or
+// negative): refused at its key before the first step, nothing written (issue 9, item 8).
+TEST_F(SolverBadInput, FrictionAngleOfNinetyDegrees) {
+  CaseRunner::write(c_->dir() / "constant/transportProperties",
+                    "phases (water);\nwater\n{\n    transportModel BinghamMohrCoulomb;\n"
+                    "    rho 1000; mu 1; phi 90; c 0; n 100;\n}\n");
+  expectRefused({"transportProperties:5:", "water/phi", "[0, 90)"});
+}
