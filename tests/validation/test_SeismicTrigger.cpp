@@ -141,8 +141,10 @@ TEST(SeismicTrigger, ParticlesInsertedIntoTheSlopeCarryItsElasticStress) {
 // times the yield acceleration (0.31 g): the layer slides in each of the two half cycles that
 // throw it downhill and stops after them. Below the yield acceleration (0.2 g, 0.64 a_y) it
 // moves elastically, by rho a cos(theta) h^2 / (2 G) = 0.18 mm, and, at h/5, slips a
-// little more where the free surface's p = 0 makes the top row of elements weaker (1.4 mm
-// beyond the settlement): the bound is a tenth of the slide above the yield acceleration.
+// little more (1.2 mm beyond the settlement; where it yields is not located yet: the top
+// row of elements, whose p is lowered by p = 0 on the free surface, is the likely place):
+// the bound is a tenth of the slide above the yield acceleration, which Newmark's rigid
+// block puts at zero.
 TEST(SeismicTrigger, ShakingAboveTheYieldAccelerationSlidesAndBelowItDoesNot) {
   ASSERT_NEAR(yieldAcceleration / g, 0.311, 0.001);
   const SlopeRun rest = run("-still", 0);

@@ -91,6 +91,40 @@ TEST(Restart, RestartEqualsAStraightRunWithSlipWalls) {
   EXPECT_LE(restartDifference("", "-slip", "tank { type slip; beta 0.01; tau0 1; }\n"), 1e-12);
 }
 
+// A material with an elastic phase (the seismicTrigger slope at h/5, shaken above its yield
+// acceleration): the elastic stress is in the time folders and read back, so a run
+// restarted at 0.8 s, mid-slide, with elements yielding and reloading, ends where the
+// straight run does at 1 s, its elastic stress included, to round-off.
+TEST(Restart, RestartEqualsAStraightRunWithAnElasticPhase) {
+  CaseRunner straight("seismicTrigger", "-straight-elastic");
+  CaseRunner restarted("seismicTrigger", "-restarted-elastic");
+  for (CaseRunner* c : {&straight, &restarted}) {
+    c->setEntry("system/blockPfemMeshDict", "spacing", "0.02");
+    c->setEntry("system/controlDict", "endTime", c == &straight ? "1" : "0.8");
+    ASSERT_EQ(c->run("blockPfemMesh").exitStatus, 0);
+    const auto r = c->run("pfemFoamLikeSolver");
+    ASSERT_EQ(r.exitStatus, 0) << r.output;
+  }
+  restarted.setEntry("system/controlDict", "endTime", "1");
+  const auto r = restarted.run("pfemFoamLikeSolver");
+  ASSERT_EQ(r.exitStatus, 0) << r.output;
+  EXPECT_NE(r.output.find("start 0.8"), std::string::npos) << r.output;
+  const CaseState a = finalState(straight), b = finalState(restarted);
+  EXPECT_DOUBLE_EQ(a.time, 1.0);
+  EXPECT_LE(largestDifference(a, b), 1e-12);
+  ASSERT_EQ(a.nodes.elasticStress.size(), a.nodes.size());
+  ASSERT_EQ(b.nodes.elasticStress.size(), b.nodes.size());
+  double stress = 0, largest = 0;
+  for (std::size_t i = 0; i < a.nodes.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      stress =
+          std::max(stress, std::abs(a.nodes.elasticStress[i][k] - b.nodes.elasticStress[i][k]));
+      largest = std::max(largest, std::abs(a.nodes.elasticStress[i][k]));
+    }
+  EXPECT_GT(largest, 100.0);  // Pa: the slope carries its weight elastically
+  EXPECT_LE(stress, 1e-12 * largest);
+}
+
 TEST(Restart, KilledRunLeavesCompleteFoldersAndRestarts) {
   CaseRunner straight("damBreak", "-reference");
   coarseDamBreak(straight, "0.1");
