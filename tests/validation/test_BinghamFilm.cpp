@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "support/CaseRunner.hpp"
+#include "support/FilmProfile.hpp"
 
 using pfem::test::CaseRunner;
 
@@ -17,31 +17,13 @@ namespace {
 
 constexpr double rho = 1000, gAlongSlope = 4.905, mu = 50, yield = 200, n = 100;
 
-struct Profile {
-  double time = 0, depth = 0;
-  std::vector<double> u;
-};
-
-// The last row of the profile and of the depth gauge of a run of the tutorial at `spacing`.
-Profile run(CaseRunner& c, const std::string& spacing, const std::string& depth,
-            const std::string& endTime) {
+// The tutorial at `spacing` with a layer `depth` deep, run to `endTime`.
+pfem::test::FilmProfile run(CaseRunner& c, const std::string& spacing, const std::string& depth,
+                            const std::string& endTime) {
   c.setEntry("system/blockPfemMeshDict", "spacing", spacing);
   c.setEntry("system/blockPfemMeshDict", "layerDepth", depth);
   c.setEntry("system/controlDict", "endTime", endTime);
-  EXPECT_EQ(c.run("blockPfemMesh").exitStatus, 0);
-  const auto solver = c.run("pfemFoamLikeSolver");
-  EXPECT_EQ(solver.exitStatus, 0) << solver.output;
-  const auto profile = CaseRunner::table(c.dir() / "postProcessing/profile/0/profile.dat");
-  const auto gauge = CaseRunner::table(c.dir() / "postProcessing/depth/0/elevation.dat");
-  Profile p;
-  if (profile.empty() || gauge.empty()) {
-    ADD_FAILURE() << "no profile or depth written";
-    return p;
-  }
-  p.time = profile.back()[0];
-  p.depth = gauge.back()[1];
-  p.u.assign(profile.back().begin() + 1, profile.back().end());
-  return p;
+  return pfem::test::runFilm(c);
 }
 
 }  // namespace
@@ -53,20 +35,17 @@ Profile run(CaseRunner& c, const std::string& spacing, const std::string& depth,
 // falls below a few 1/n, at the yield surface. The tutorial's h/20 gives 1.6% at t = 0.3 s.
 TEST(BinghamFilm, PlugFlowProfileInTheMiddleOfTheLayer) {
   CaseRunner c("binghamFilm", "-flow");
-  const Profile p = run(c, "0.01", "0.1", "0.3");
+  const pfem::test::FilmProfile p = run(c, "0.01", "0.1", "0.3");
   ASSERT_EQ(p.u.size(), 20u);
   const double plugDepth = p.depth - yield / (rho * gAlongSlope);
   const double plugSpeed = rho * gAlongSlope * plugDepth * plugDepth / (2 * mu);
-  double worst = 0;
   int sampled = 0;
-  for (std::size_t k = 0; k < p.u.size(); ++k) {
-    const double y = (k + 0.5) / 20 * 0.1;
-    if (y > p.depth || std::isnan(p.u[k])) continue;
-    const double analytic =
-        y < plugDepth ? rho * gAlongSlope / mu * (plugDepth * y - y * y / 2) : plugSpeed;
-    worst = std::max(worst, std::abs(p.u[k] - analytic) / plugSpeed);
-    ++sampled;
-  }
+  const double worst = pfem::test::worstDifference(
+      p, 0.1,
+      [&](double y) {
+        return y < plugDepth ? rho * gAlongSlope / mu * (plugDepth * y - y * y / 2) : plugSpeed;
+      },
+      plugSpeed, sampled);
   std::printf("t %.3g: depth %.5g m, plug %.4g m/s, worst error %.2f%% of it over %d points\n",
               p.time, p.depth, plugSpeed, 100 * worst, sampled);
   EXPECT_GE(sampled, 18);
@@ -79,7 +58,7 @@ TEST(BinghamFilm, PlugFlowProfileInTheMiddleOfTheLayer) {
 // that, 1.35e-4 m/s; the flowing layer above runs at 0.17 m/s.
 TEST(BinghamFilm, ALayerThinnerThanTheCriticalDepthStaysAtRest) {
   CaseRunner c("binghamFilm", "-rest");
-  const Profile p = run(c, "0.005", "0.02", "0.3");
+  const pfem::test::FilmProfile p = run(c, "0.005", "0.02", "0.3");
   const double h = 0.02;
   const double bound = h * -std::log(1 - rho * gAlongSlope * h / yield) / n;
   double fastest = 0;

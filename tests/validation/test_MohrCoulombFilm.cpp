@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "support/CaseRunner.hpp"
+#include "support/FilmProfile.hpp"
 
 using pfem::test::CaseRunner;
 
@@ -19,28 +19,10 @@ namespace {
 constexpr double rho = 1000, g = 9.81, mu = 50, n = 100;
 const double theta = 30 * std::numbers::pi / 180;
 
-struct Profile {
-  double time = 0, depth = 0;
-  std::vector<double> u;
-};
-
-Profile run(CaseRunner& c, const std::string& spacing, const std::string& phi) {
+pfem::test::FilmProfile run(CaseRunner& c, const std::string& spacing, const std::string& phi) {
   c.setEntry("system/blockPfemMeshDict", "spacing", spacing);
   c.setEntry("constant/transportProperties", "phi", phi);
-  EXPECT_EQ(c.run("blockPfemMesh").exitStatus, 0);
-  const auto solver = c.run("pfemFoamLikeSolver");
-  EXPECT_EQ(solver.exitStatus, 0) << solver.output;
-  const auto profile = CaseRunner::table(c.dir() / "postProcessing/profile/0/profile.dat");
-  const auto gauge = CaseRunner::table(c.dir() / "postProcessing/depth/0/elevation.dat");
-  Profile p;
-  if (profile.empty() || gauge.empty()) {
-    ADD_FAILURE() << "no profile or depth written";
-    return p;
-  }
-  p.time = profile.back()[0];
-  p.depth = gauge.back()[1];
-  p.u.assign(profile.back().begin() + 1, profile.back().end());
-  return p;
+  return pfem::test::runFilm(c);
 }
 
 }  // namespace
@@ -52,19 +34,14 @@ Profile run(CaseRunner& c, const std::string& spacing, const std::string& phi) {
 // millimetre, where n |gdot| < 20.
 TEST(MohrCoulombFilm, FlowsWithTheAnalyticProfileAboveItsFrictionAngle) {
   CaseRunner c("mohrCoulombFilm", "-flow");
-  const Profile p = run(c, "0.01", "20");
+  const pfem::test::FilmProfile p = run(c, "0.01", "20");
   ASSERT_EQ(p.u.size(), 20u);
   const double phi = 20 * std::numbers::pi / 180;
   const double drive = rho * g * (std::sin(theta) - std::cos(theta) * std::tan(phi)) / mu;
   const double surface = drive * p.depth * p.depth / 2;
-  double worst = 0;
   int sampled = 0;
-  for (std::size_t k = 0; k < p.u.size(); ++k) {
-    const double y = (k + 0.5) / 20 * 0.1;
-    if (y > p.depth || std::isnan(p.u[k])) continue;
-    worst = std::max(worst, std::abs(p.u[k] - drive * (p.depth * y - y * y / 2)) / surface);
-    ++sampled;
-  }
+  const double worst = pfem::test::worstDifference(
+      p, 0.1, [&](double y) { return drive * (p.depth * y - y * y / 2); }, surface, sampled);
   std::printf("t %.3g: depth %.5g m, surface %.4g m/s, worst error %.2f%% of it over %d points\n",
               p.time, p.depth, surface, 100 * worst, sampled);
   EXPECT_GE(sampled, 18);
@@ -82,7 +59,7 @@ TEST(MohrCoulombFilm, FlowsWithTheAnalyticProfileAboveItsFrictionAngle) {
 TEST(MohrCoulombFilm, StaysAtRestBelowItsFrictionAngle) {
   CaseRunner c("mohrCoulombFilm", "-rest");
   c.setEntry("system/blockPfemMeshDict", "points", "((0 0.15) (0 0) (2 0) (2 0.15))");
-  const Profile p = run(c, "0.01", "35");
+  const pfem::test::FilmProfile p = run(c, "0.01", "35");
   const double ratio = std::tan(theta) / std::tan(35 * std::numbers::pi / 180);
   const double bound = 0.1 * -std::log(1 - ratio) / n;
   double fastest = 0;
