@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/InputError.hpp"
 #include "materials/BinghamMohrCoulomb.hpp"
@@ -18,6 +19,19 @@ Tensor simpleShear(double rate) {
   Tensor D;
   D << 0.0, 0.5 * rate, 0.5 * rate, 0.0;
   return D;
+}
+
+// rho, mu, phi [degrees], c, n and, when given, G.
+BinghamMohrCoulomb landslideLaw(double rho, double mu, double phi, double c, double n,
+                                std::optional<double> G = std::nullopt) {
+  BinghamMohrCoulomb::Parameters m;
+  m.density = rho;
+  m.viscosity = mu;
+  m.frictionAngleDegrees = phi;
+  m.cohesion = c;
+  m.regularization = n;
+  m.shearModulus = G;
+  return BinghamMohrCoulomb("landslide", m);
 }
 
 std::unique_ptr<ConstitutiveLaw> lawOf(const std::string& text) {
@@ -53,13 +67,7 @@ TEST(ConstitutiveLaw, SelectedByTransportModel) {
 }
 
 TEST(BinghamMohrCoulomb, SimpleShearGivesTheOneDimensionalLaw) {
-  BinghamMohrCoulomb::Parameters m;
-  m.density = 1379;
-  m.viscosity = 1.0;
-  m.frictionAngleDegrees = 35;
-  m.cohesion = 10;
-  m.regularization = 100;
-  const BinghamMohrCoulomb law("landslide", m);
+  const BinghamMohrCoulomb law = landslideLaw(1379, 1.0, 35, 10, 100);
   const double p = 500.0;
   const double yield = 10 + p * std::tan(35 * std::numbers::pi / 180);
   EXPECT_NEAR(law.yieldStress(p), yield, 1e-12 * yield);
@@ -67,7 +75,7 @@ TEST(BinghamMohrCoulomb, SimpleShearGivesTheOneDimensionalLaw) {
   // tau_xy = 2 eta D_xy = eta gdot = mu gdot + tau_y (1 - exp(-n gdot)).
   for (double rate : {1e-4, 0.01, 1.0, 30.0}) {
     const double tau = law.viscosity(simpleShear(rate), p) * rate;
-    const double expected = m.viscosity * rate + yield * (1 - std::exp(-m.regularization * rate));
+    const double expected = 1.0 * rate + yield * (1 - std::exp(-100 * rate));
     EXPECT_NEAR(tau, expected, 1e-12 * expected) << "rate " << rate;
   }
   // At rest the viscosity is finite: mu + n tau_y.
@@ -78,13 +86,7 @@ TEST(BinghamMohrCoulomb, SimpleShearGivesTheOneDimensionalLaw) {
 // its closed form in long double (and, where n g is small, its series n (1 - n g / 2 + ...)),
 // so that neither the cancellation of 1 - exp(-n g) nor the division by a tiny g costs digits.
 TEST(BinghamMohrCoulomb, ViscosityAndItsLimitAtRestWithoutCancellation) {
-  BinghamMohrCoulomb::Parameters m;
-  m.density = 2000;
-  m.viscosity = 0.5;
-  m.frictionAngleDegrees = 30;
-  m.cohesion = 200;
-  m.regularization = 1000;
-  const BinghamMohrCoulomb law("landslide", m);
+  const BinghamMohrCoulomb law = landslideLaw(2000, 0.5, 30, 200, 1000);
   const double p = 1e4;
   const long double yield = 200.0L + 1e4L * std::tan(30.0L * std::numbers::pi_v<long double> / 180);
   for (double rate = 1e-12; rate <= 1e6 * 1.0001; rate *= 10) {
@@ -101,14 +103,7 @@ TEST(BinghamMohrCoulomb, ViscosityAndItsLimitAtRestWithoutCancellation) {
 
 namespace {
 BinghamMohrCoulomb elasticLaw(double cohesion) {
-  BinghamMohrCoulomb::Parameters m;
-  m.density = 2000;
-  m.viscosity = 1.0;
-  m.frictionAngleDegrees = 0;
-  m.cohesion = cohesion;
-  m.regularization = 100;
-  m.shearModulus = 1e6;
-  return BinghamMohrCoulomb("landslide", m);
+  return landslideLaw(2000, 1.0, 0, cohesion, 100, 1e6);
 }
 Tensor stressOf(const std::array<double, 3>& h) {
   Tensor t;
@@ -185,13 +180,7 @@ TEST(BinghamMohrCoulomb, YieldReleasesTheElasticStress) {
 // The slope d eta / d|gdot| that the step solver's tangent uses, against central
 // differences of the viscosity, from the series near rest to the flowing range.
 TEST(BinghamMohrCoulomb, ViscositySlopeIsTheDerivativeOfTheViscosity) {
-  BinghamMohrCoulomb::Parameters m;
-  m.density = 2000;
-  m.viscosity = 0.5;
-  m.frictionAngleDegrees = 30;
-  m.cohesion = 200;
-  m.regularization = 1000;
-  const BinghamMohrCoulomb law("landslide", m);
+  const BinghamMohrCoulomb law = landslideLaw(2000, 0.5, 30, 200, 1000);
   for (double rate : {1e-9, 1e-7, 1e-5, 1e-3, 0.1, 10.0}) {
     const double d = 1e-4 * rate;
     const double slope = law.evaluate(simpleShear(rate), 0, 1e4, 0, {}, {}).viscositySlope;
