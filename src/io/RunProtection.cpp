@@ -14,18 +14,29 @@
 
 namespace pfem {
 
-void protectLaterResults(const std::filesystem::path& caseDir, double startTime,
-                         const std::string& startTimeName, bool overwrite) {
+std::vector<std::string> protectLaterResults(const std::filesystem::path& caseDir, double startTime,
+                                             const std::string& startTimeName, bool overwrite,
+                                             bool continuing) {
   namespace fs = std::filesystem;
-  std::vector<fs::path> later;
+  std::vector<fs::path> later, ofThisStart;
   for (const TimeFolder& t : listTimeFolders(caseDir))
     if (t.value > startTime + 1e-12 * std::max(1.0, std::abs(startTime))) later.push_back(t.path);
   const fs::path post = caseDir / "postProcessing";
   if (fs::is_directory(post))
     for (const auto& function : fs::directory_iterator(post))
       if (fs::exists(function.path() / startTimeName))
-        later.push_back(function.path() / startTimeName);
-  if (later.empty()) return;
+        ofThisStart.push_back(function.path() / startTimeName);
+  std::vector<std::string> replaced;
+  if (continuing && later.empty()) {
+    for (const fs::path& p : ofThisStart) {
+      replaced.push_back("replacing " + fs::relative(p, caseDir).string() +
+                         ", left by a run from " + startTimeName + " that wrote no later folder");
+      fs::remove_all(p);
+    }
+    return replaced;
+  }
+  later.insert(later.end(), ofThisStart.begin(), ofThisStart.end());
+  if (later.empty()) return replaced;
   if (!overwrite) {
     std::string list;
     for (std::size_t k = 0; k < later.size() && k < 6; ++k)
@@ -35,6 +46,7 @@ void protectLaterResults(const std::filesystem::path& caseDir, double startTime,
                      "; run with -overwrite to replace them, or set startFrom latestTime");
   }
   for (const fs::path& p : later) fs::remove_all(p);
+  return replaced;
 }
 
 namespace {

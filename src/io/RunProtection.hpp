@@ -8,8 +8,15 @@
 
 namespace pfem {
 
-void protectLaterResults(const std::filesystem::path& caseDir, double startTime,
-                         const std::string& startTimeName, bool overwrite);
+// Refuses (InputError) to start at startTime when time folders after it exist, or
+// postProcessing/<function>/<startTimeName>/ folders of an earlier run from the same start,
+// unless `overwrite`, which removes them. Continuing (startFrom latestTime) from the latest
+// time folder, the postProcessing folders of that start are a run's that wrote no later
+// folder (killed during its first write, say): they are replaced without -overwrite, since
+// the new run rewrites every row they hold, and a line per folder says so (returned).
+std::vector<std::string> protectLaterResults(const std::filesystem::path& caseDir, double startTime,
+                                             const std::string& startTimeName, bool overwrite,
+                                             bool continuing = false);
 
 // What a killed run leaves: the hidden folders and files its atomic writes were making
 // (`.<time>.tmp-<pid>`, `.<name>.tmp-<pid>` under postProcessing/) and a time folder it had

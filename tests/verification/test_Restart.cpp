@@ -192,3 +192,37 @@ TEST(Restart, LeftoversOfAKilledRunAreCleanedUp) {
   EXPECT_FALSE(fs::exists(dir / "postProcessing/volume/0/.volume.dat.tmp-2147483646"));
   EXPECT_TRUE(fs::exists(dir / "0.3" / "pfem.vtu"));
 }
+
+// Issue 12, row 10: killed during its first write, a run leaves postProcessing/<function>/0
+// (flushed beside the write) and no folder after 0. Restarted with startFrom latestTime,
+// it starts again from 0, replaces those tables (saying so), and ends as a straight run
+// does. With startFrom startTime they are still refused without -overwrite.
+TEST(Restart, AKillDuringTheFirstWriteDoesNotBlockTheRestart) {
+  namespace fs = std::filesystem;
+  CaseRunner straight("damBreak", "-straight-firstWrite"), killed("damBreak", "-killed-firstWrite");
+  for (CaseRunner* c : {&straight, &killed}) {
+    coarseDamBreak(*c, "0.04");
+    ASSERT_EQ(c->run("blockPfemMesh").exitStatus, 0);
+  }
+  ASSERT_EQ(straight.run("pfemFoamLikeSolver").exitStatus, 0);
+  // What the kill leaves: the tables of the start, with rows after it, and no later folder.
+  fs::create_directories(killed.dir() / "postProcessing/volume/0");
+  fs::create_directories(killed.dir() / "postProcessing/front/0");
+  CaseRunner::write(killed.dir() / "postProcessing/volume/0/volume.dat", "# time water\n0 1\n");
+  CaseRunner::write(killed.dir() / "postProcessing/front/0/front.dat", "# time front\n0.01 9\n");
+  killed.setEntry("system/controlDict", "startFrom", "startTime");
+  const auto refused = killed.run("pfemFoamLikeSolver");
+  EXPECT_NE(refused.exitStatus, 0);
+  EXPECT_NE(refused.output.find("results after the start time 0 exist"), std::string::npos)
+      << refused.output;
+  killed.setEntry("system/controlDict", "startFrom", "latestTime");
+  const auto again = killed.run("pfemFoamLikeSolver");
+  ASSERT_EQ(again.exitStatus, 0) << again.output;
+  EXPECT_NE(again.output.find("replacing postProcessing/front/0, left by a run from 0"),
+            std::string::npos)
+      << again.output;
+  EXPECT_EQ(CaseRunner::read(killed.dir() / "0.04/pfem.vtu"),
+            CaseRunner::read(straight.dir() / "0.04/pfem.vtu"));
+  EXPECT_EQ(CaseRunner::read(killed.dir() / "postProcessing/front/0/front.dat"),
+            CaseRunner::read(straight.dir() / "postProcessing/front/0/front.dat"));
+}

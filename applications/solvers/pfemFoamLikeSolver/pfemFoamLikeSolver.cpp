@@ -134,7 +134,10 @@ int main(int argc, char** argv) {
     if (!control.running(state.time))
       throw InputError("the start time " + startName + " is not before endTime " +
                        timeName(control.endTime, control.timePrecision));
-    protectLaterResults(caseDir, state.time, startName, args.flag("overwrite"));
+    for (const std::string& line :
+         protectLaterResults(caseDir, state.time, startName, args.flag("overwrite"),
+                             control.startFrom == StartFrom::latestTime))
+      std::printf("pfemFoamLikeSolver: %s\n", line.c_str());
 
     // The objects of the loop; those with restart state take it from the start folder.
     PfemStepSolver stepSolver(stepSettings, transport, walls);
