@@ -1,6 +1,7 @@
 #include "post/ImpactForce.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -10,6 +11,7 @@
 
 #include "fem/P1Element.hpp"
 #include "geometry/Scene.hpp"
+#include "materials/ElementMaterial.hpp"
 
 namespace pfem {
 
@@ -100,23 +102,26 @@ double triangleViscosity(const CaseState& state, const TransportProperties& tran
                          std::size_t triangle) {
   const Nodes& nodes = state.nodes;
   const Triangle& t = state.triangles[triangle];
+  // As the step solver's element: the pressure is the mean over the triangle's nodes, and
+  // the element takes the stress of its particles' majority law (materials/ElementMaterial).
   double pressure = 0;
-  int particles = 0;
-  for (int v : t)
-    if (!nodes.isWall(v)) pressure += nodes.p[v], ++particles;
-  if (particles == 0) return 0.0;
-  pressure /= particles;
+  for (int v : t) pressure += nodes.p[v];
+  pressure /= 3;
   const Tensor strainRate = strainRateOf(nodes, t);
-  double eta = 0;
+  std::array<int, 3> law;
+  std::array<StressResponse, 3> response;
   std::vector<double> history, updated;
+  std::size_t particles = 0;
   for (int v : t) {
     if (nodes.isWall(v)) continue;
-    const ConstitutiveLaw& law = *transport.materials.at(std::size_t(nodes.material[v])).law;
-    history.assign(std::size_t(law.historySize()), 0.0);
+    law[particles] = nodes.material[v];
+    const ConstitutiveLaw& l = *transport.materials.at(std::size_t(law[particles])).law;
+    history.assign(std::size_t(l.historySize()), 0.0);
     updated.assign(history.size(), 0.0);
-    eta += law.evaluate(strainRate, 0.0, pressure, 0.0, history, updated).viscosity / particles;
+    response[particles++] = l.evaluate(strainRate, 0.0, pressure, 0.0, history, updated);
   }
-  return eta;
+  if (particles == 0) return 0.0;
+  return elementStress({law.data(), particles}, {response.data(), particles}).viscosity;
 }
 
 namespace {

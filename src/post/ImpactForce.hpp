@@ -59,9 +59,9 @@ WallForce forceOnWall(const CaseState& state, const TriangleViscosity& viscosity
 // wall's first node may be the corner node of an earlier wall, which owns it).
 int segmentPatch(const Nodes& nodes, const Segment& segment);
 
-// eta of a triangle: the mean over its particles of their law's viscosity at the triangle's
-// strain rate and mean pressure (a law's history is not read: an elastic phase's stress is
-// left out of tau).
+// eta of a triangle as the step solver takes it: its particles' laws at the triangle's strain
+// rate and the mean pressure of its nodes, combined by materials/ElementMaterial (the
+// majority law). A law's history is not read: an elastic phase's stress is left out of tau.
 double triangleViscosity(const CaseState& state, const TransportProperties& transport,
                          std::size_t triangle);
 

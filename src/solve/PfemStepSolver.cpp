@@ -137,8 +137,8 @@ struct PfemStepSolver::Impl {
     return lawOfMaterial[material];
   }
 
-  // rho_e, the mean over the element's particles, and, for laws whose viscosity is a
-  // constant, eta_e (materials/ElementMaterial.hpp), once per mesh. The nonlinear laws are
+  // rho_e and, for laws whose viscosity is a constant, eta_e (materials/ElementMaterial.hpp),
+  // once per mesh. The nonlinear laws are
   // evaluated at every iteration instead (updateElementStress).
   void computeElementProperties(const Nodes& nodes, const std::vector<Triangle>& triangles) {
     elementDensity.resize(triangles.size());
@@ -188,11 +188,11 @@ struct PfemStepSolver::Impl {
     return {nodes.elasticStress[node].data(), nodes.elasticStress[node].size()};
   }
 
-  // The element's strain rate, spin and pressure at the iterate y on the configuration
-  // `positions` (x^n + dt u(y)); false when the element is inverted there (the assembly
-  // then reports it).
+  // The element's strain rate, spin, pressure and area at the iterate y on the
+  // configuration `positions` (x^n + dt u(y)); false when the element is inverted there (the
+  // assembly then reports it).
   bool elementState(const Triangle& t, const Eigen::VectorXd& y, Tensor& strainRate, double& spin,
-                    double& pressure) const {
+                    double& pressure, double& area) const {
     fem::ElementPositions x;
     fem::ElementVelocities v;
     pressure = 0.0;
@@ -204,6 +204,7 @@ struct PfemStepSolver::Impl {
     pressure /= fem::nodesPerElement;
     fem::ElementGeometry geometry;
     if (!fem::computeGeometry(x, geometry)) return false;
+    area = geometry.measure;
     const Tensor gradient = fem::velocityGradient(geometry, v);
     strainRate = 0.5 * (gradient + gradient.transpose());
     spin = 0.5 * (gradient(1, 0) - gradient(0, 1));
@@ -217,11 +218,11 @@ struct PfemStepSolver::Impl {
                            const Eigen::VectorXd& y) {
     std::array<int, 3> particle, law;
     std::array<StressResponse, 3> response;
-    std::array<double, 8> scratch;
+    std::array<double, 3> scratch;  // a history's end-of-step values, not kept here
     for (std::size_t e = 0; e < triangles.size(); ++e) {
       Tensor strainRate;
-      double spin, pressure;
-      if (!elementState(triangles[e], y, strainRate, spin, pressure)) continue;
+      double spin, pressure, area;
+      if (!elementState(triangles[e], y, strainRate, spin, pressure, area)) continue;
       const int count = elementParticles(nodes, triangles[e], particle, law);
       for (int k = 0; k < count; ++k) {
         const ConstitutiveLaw& l = laws[law[k]];
@@ -232,21 +233,21 @@ struct PfemStepSolver::Impl {
           elementStress({law.data(), std::size_t(count)}, {response.data(), std::size_t(count)});
       elementViscosity[e] = stress.viscosity;
       if (!elementPrestress.empty()) elementPrestress[e] = stress.prestress;
-      // 4 eta'/s; where n s is below 1e-12 the term (of size eta' s) is negligible beside
-      // eta and would only risk 0 * inf.
-      const double rate = shearRate(strainRate);
       elementStrainRate[e] = strainRate;
-      // The tangent in D's own direction, eta + s eta', kept at least minTangentFraction of
-      // eta: the full tangent (mu + n tau_y exp(-n s), down to mu) makes the iterations
-      // overshoot from plug to flow and back. On binghamFilm at h/10 (Anderson depth 3),
-      // 1 (Picard), 0.3, 0.1 and 0.03 took 14.2, 9.0, 14.0 and 19.4 iterations per step.
-      const double limitedSlope =
-          std::max(stress.viscositySlope, -(1.0 - minTangentFraction) * stress.viscosity / rate);
-      elementTangentSlope[e] =
-          withTangent && rate > 0 &&
-                  rate * stress.viscosity > 1e-12 * std::abs(stress.viscositySlope)
-              ? 4.0 * limitedSlope / rate
-              : 0.0;
+      // The slope 4 eta'/s of the tangent, with eta + s eta', the tangent in D's own direction,
+      // kept at least minTangentFraction of eta: the full tangent (mu + n tau_y exp(-n s),
+      // down to mu) makes the iterations overshoot from plug to flow and back. On binghamFilm
+      // at h/10 (Anderson depth 3), 1 (Picard), 0.3, 0.1 and 0.03 took 14.2, 9.0, 14.0 and
+      // 19.4 iterations per step. None where s is below 1e-12 |eta'|/eta (about 1e-12/n): the
+      // term, of size s eta', is then negligible beside eta and 4 eta'/s would risk 0 * inf.
+      const double rate = shearRate(strainRate);
+      elementTangentSlope[e] = 0.0;
+      if (withTangent && rate > 0 &&
+          rate * stress.viscosity > 1e-12 * std::abs(stress.viscositySlope)) {
+        const double limitedSlope =
+            std::max(stress.viscositySlope, -(1.0 - minTangentFraction) * stress.viscosity / rate);
+        elementTangentSlope[e] = 4.0 * limitedSlope / rate;
+      }
     }
   }
 
@@ -262,9 +263,8 @@ struct PfemStepSolver::Impl {
     std::array<double, 3> updated;
     for (const Triangle& t : triangles) {
       Tensor strainRate;
-      double spin, pressure;
-      if (!elementState(t, y, strainRate, spin, pressure)) continue;
-      const double area = triangleArea(positions[t[0]], positions[t[1]], positions[t[2]]);
+      double spin, pressure, area;
+      if (!elementState(t, y, strainRate, spin, pressure, area)) continue;
       const int count = elementParticles(nodes, t, particle, law);
       for (int k = 0; k < count; ++k) {
         const ConstitutiveLaw& l = laws[law[k]];
