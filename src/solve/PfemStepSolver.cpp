@@ -45,6 +45,9 @@ struct PfemStepSolver::Impl {
   MaterialLaws laws;
   fem::WallConditions wallConditions;
   std::unique_ptr<LinearSolver> linearSolver;
+  // settings.refactorize, or everyIteration in a scene with a state-dependent viscosity
+  // that did not ask for another (StepSettings.hpp).
+  Refactorization refactorize;
   FixedPointIteration fixedPoint;
 
   // Per connectivity.
@@ -94,7 +97,9 @@ struct PfemStepSolver::Impl {
       : settings(s),
         laws(transport),
         wallConditions(walls),
-        linearSolver(makeLinearSolver(s.linearSolver)) {}
+        linearSolver(makeLinearSolver(s.linearSolver)),
+        refactorize(s.refactorizeGiven || !laws.anyNonlinear() ? s.refactorize
+                                                               : Refactorization::everyIteration) {}
 
   void mapMaterials(const Nodes& nodes) {
     lawOfMaterial.clear();
@@ -362,6 +367,9 @@ struct PfemStepSolver::Impl {
   // Whether M carries the viscosity's tangent (the first attempt of a step; the retry of a
   // failed one goes without, see solve()).
   bool withTangent = true;
+  // Whether every evaluation of G factorizes M afresh (the retry of a failed step with a
+  // state-dependent viscosity).
+  bool factorizeEveryIterate = false;
   static constexpr double dtChangeForRefactorization = 0.1;
 
   // G(y) = y + M^-1 (f(x(y)) - A(x(y)) y) with x(y) = x^n + dt u(y); M = A(x(y)) when it is
@@ -426,11 +434,12 @@ struct PfemStepSolver::Impl {
       updateElementStress(nodes, assembler.elements(), dt, y);
       if (evaluations == 0) elementStabilizationViscosity = elementViscosity;
     }
-    // A state-dependent viscosity changes the matrix at every iterate, and its tangent is
-    // only in a fresh M: such a scene factorizes at every iteration (Newton in the
-    // viscosity, Picard in the geometry), whatever `refactorize` says.
-    const bool factorize = factorizeNext || !haveFactorization || laws.anyNonlinear() ||
-                           settings.refactorize == Refactorization::everyIteration;
+    // A state-dependent viscosity changes the matrix at every iterate, but the residual
+    // always has the iterate's own viscosity: an M factorized at an earlier iterate of the
+    // step (with its tangent) gives a chord iteration with the same fixed point
+    // (StepSettings::refactorize says when such a scene uses it).
+    const bool factorize = factorizeNext || !haveFactorization || factorizeEveryIterate ||
+                           refactorize == Refactorization::everyIteration;
     // A fresh factorization needs the matrix; the chord iterations only the residual.
     const long inverted = factorize ? assembler.assemble(positions, *oldVelocity, elementDensity,
                                                          elementViscosity, parameters, &y)
@@ -471,11 +480,16 @@ struct PfemStepSolver::Impl {
       mapFailure = "the linear solve gave non-finite values";
       return false;
     }
-    // A slowly contracting iteration with an old M: refactorize at the next step.
+    // A slowly contracting iteration with an old M: refactorize at the next step, or, where
+    // the viscosity depends on the iterate (M drifts within the step), at the next iterate.
     const double update = (g - y).cwiseProduct(scale).lpNorm<Eigen::Infinity>();
     if (!factorize && evaluations > 0 && previousUpdate > 10 * tolerance &&
-        update > slowContraction * previousUpdate)
-      refactorizeNextStep = true;
+        update > slowContraction * previousUpdate) {
+      if (laws.anyNonlinear())
+        factorizeNext = true;
+      else
+        refactorizeNextStep = true;
+    }
     previousUpdate = update;
     ++evaluations;
     return true;
@@ -576,8 +590,11 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
   int iterations = 0;
   for (int attempt = 0; attempt < 2; ++attempt) {
     const bool dtMoved = std::abs(dt / m.factorizedDt - 1.0) > Impl::dtChangeForRefactorization;
-    m.factorizeNext = m.settings.refactorize != Refactorization::whenSlow ||
-                      m.refactorizeNextStep || dtMoved || attempt > 0;
+    // A state-dependent viscosity starts each step from a fresh M: the viscosity of the
+    // step's first iterate may be far from the one an earlier step factorized.
+    m.factorizeNext = m.refactorize != Refactorization::whenSlow || m.refactorizeNextStep ||
+                      dtMoved || attempt > 0 || m.laws.anyNonlinear();
+    m.factorizeEveryIterate = attempt > 0 && m.laws.anyNonlinear();
     m.refactorizeNextStep = false;
     m.freshThisStep = false;
     m.evaluations = 0;

@@ -41,6 +41,7 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
                "expected a whole number >= 1, found " + std::to_string(s.andersonDepth));
     const std::string when =
         choice(*d, "refactorize", "whenSlow", {"everyIteration", "everyStep", "whenSlow"});
+    s.refactorizeGiven = d->found("refactorize");
     s.refactorize = when == "everyIteration" ? Refactorization::everyIteration
                     : when == "everyStep"    ? Refactorization::everyStep
                                              : Refactorization::whenSlow;

@@ -33,6 +33,13 @@
 // by less than a factor 0.3 (then at the next step; a step that fails with an old M is
 // retried once with a fresh one). At damBreak sizes a factorization costs as much as several
 // iterations (benchmarks/linearSolvers/README.md), hence the default.
+// A scene with a state-dependent viscosity (a BinghamMohrCoulomb material) refactorizes at
+// every iteration unless `refactorize` is given: the matrix changes with the viscosity at
+// each iterate, and where it swings between plug and flow (a landslide entering water) the
+// chord iteration needs many more iterations and retries. Given everyStep or whenSlow, such
+// a scene factorizes at the first iterate of each step, again within the step when an update
+// shrinks by less than the factor 0.3, and at every iterate in the retry of a failed step: on
+// a steady layer (the films) that halves the wall time (benchmarks/landslide/README.md).
 #include "io/Dictionary.hpp"
 #include "solve/LinearSolver.hpp"
 
@@ -47,6 +54,9 @@ struct StepSettings {
   int maxIterations = 20;
   int andersonDepth = 3;
   Refactorization refactorize = Refactorization::whenSlow;
+  // Whether pfemSolution gave `refactorize`: a scene with a state-dependent viscosity then
+  // follows it, and otherwise refactorizes at every iteration (see above).
+  bool refactorizeGiven = false;
   // The fastest on damBreak-sized systems, as accurate as the others, and KLU where a
   // matrix would need pivoting (benchmarks/linearSolvers/README.md).
   LinearSolverType linearSolver = LinearSolverType::ldlt;
