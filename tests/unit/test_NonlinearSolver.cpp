@@ -344,7 +344,13 @@ TEST(PfemStepSolver, RefusesAChangedMeshAnnouncedAsUnchanged) {
 // p = rho_w g h_w + rho_s g h_s at the bed within 1%, and everywhere within 2% of it (the
 // elements across the interface mix the two densities over one spacing), and leave the
 // column at rest: below 1e-6 m/s, a millionth of what g gives water in a second.
-TEST(PfemStepSolver, WaterOverALandslideAtRestKeepsTheStratifiedHydrostaticPressure) {
+// Water over a landslide deposit in a lattice tank: the bottom 5 rows are landslide.
+struct StratifiedTank {
+  CaseState state;
+  TransportProperties transport;
+};
+
+StratifiedTank stratifiedTank() {
   LatticeTankOptions o;
   o.columns = 8;
   o.rows = 12;
@@ -365,6 +371,11 @@ TEST(PfemStepSolver, WaterOverALandslideAtRestKeepsTheStratifiedHydrostaticPress
   landslide.regularization = 1000;
   t.materials.push_back(
       {"landslide", std::make_shared<BinghamMohrCoulomb>("landslide", landslide), std::nullopt});
+  return {state, t};
+}
+
+TEST(PfemStepSolver, WaterOverALandslideAtRestKeepsTheStratifiedHydrostaticPressure) {
+  auto [state, t] = stratifiedTank();
   PfemStepSolver solver(StepSettings{}, t);
   const double dt = 1e-3;
   for (int step = 0; step < 5; ++step) {
@@ -397,6 +408,38 @@ TEST(PfemStepSolver, WaterOverALandslideAtRestKeepsTheStratifiedHydrostaticPress
   EXPECT_LT(fastest, 1e-6);
 }
 
+// With a state-dependent viscosity M is factorized at every iteration unless pfemSolution
+// asks otherwise; `refactorize whenSlow` reuses it within a step (a chord iteration) and
+// reaches the same fixed point: both stop within the tolerance on the scaled update, 1e-6
+// of pref = rho g L (about 1.2 kPa here), i.e. 1.2e-3 Pa each; 1e-2 Pa allows for a few
+// such errors accumulated over the five steps.
+TEST(PfemStepSolver, AChordIterationReachesTheSameStateWithFewerFactorizations) {
+  StratifiedTank picard = stratifiedTank(), chord = stratifiedTank();
+  StepSettings reuse;
+  reuse.refactorize = Refactorization::whenSlow;
+  reuse.refactorizeGiven = true;
+  PfemStepSolver everyIteration(StepSettings{}, picard.transport), whenSlow(reuse, chord.transport);
+  int factorizationsPicard = 0, iterationsPicard = 0, factorizationsChord = 0;
+  for (int step = 0; step < 5; ++step) {
+    const StepReport a = everyIteration.solve(picard.state.nodes, picard.state.triangles, 1e-3,
+                                              Vector(0, -g), step == 0);
+    const StepReport b =
+        whenSlow.solve(chord.state.nodes, chord.state.triangles, 1e-3, Vector(0, -g), step == 0);
+    ASSERT_TRUE(a.converged && b.converged) << a.failure << b.failure;
+    factorizationsPicard += a.factorizations;
+    iterationsPicard += a.iterations;
+    factorizationsChord += b.factorizations;
+  }
+  EXPECT_EQ(factorizationsPicard, iterationsPicard);
+  EXPECT_LT(factorizationsChord, factorizationsPicard);
+  double largest = 0;
+  for (std::size_t n = 0; n < picard.state.nodes.size(); ++n)
+    largest = std::max(largest, std::abs(picard.state.nodes.p[n] - chord.state.nodes.p[n]));
+  std::printf("factorizations %d (every iteration) and %d (whenSlow); pressures within %.3g Pa\n",
+              factorizationsPicard, factorizationsChord, largest);
+  EXPECT_LT(largest, 1e-2);
+}
+
 // --- system/pfemSolution: the step settings -------------------------------------------
 
 StepSettings readSettings(const std::string& text) {
@@ -422,6 +465,8 @@ TEST(StepSettings, DefaultsAndValues) {
   EXPECT_EQ(defaults.maxIterations, 20);
   EXPECT_EQ(defaults.andersonDepth, 3);
   EXPECT_EQ(defaults.refactorize, Refactorization::whenSlow);
+  EXPECT_FALSE(defaults.refactorizeGiven);
+  EXPECT_TRUE(readSettings("nonlinear { refactorize whenSlow; }").refactorizeGiven);
   EXPECT_EQ(defaults.linearSolver, LinearSolverType::ldlt);
   EXPECT_EQ(defaults.tauFactor, 1.0);
   EXPECT_FALSE(defaults.includeInertia);
