@@ -226,3 +226,43 @@ TEST(Restart, AKillDuringTheFirstWriteDoesNotBlockTheRestart) {
   EXPECT_EQ(CaseRunner::read(killed.dir() / "postProcessing/front/0/front.dat"),
             CaseRunner::read(straight.dir() / "postProcessing/front/0/front.dat"));
 }
+
+// Issue 12, requirement 3: the output schedule does not change the answer. With writeControl
+// runTime a write never shortens a step (it is written at the first step that ends at or
+// after each write time), so writing every 0.02, 0.01 or 0.005 s gives the same steps, the
+// same remeshes and the same nodes; what remains is that each write starts the step solver
+// afresh (a new factorization, no extrapolated first guess), as a run restarted from that
+// folder does, so that the restart repeats the straight run exactly. That moves each step's
+// answer within the nonlinear tolerance (1e-6 of Uref = sqrt(g L) ~ 0.7 m/s, i.e. ~1e-6
+// m/s per step): over 0.1 s (~60 steps) positions agree to far below 1e-6 m and velocities
+// to 1e-4 m/s, five decades below the flow's 1 m/s. With adjustableRunTime a write shortens
+// the step that would cross it, and then the trajectories differ as any two step sequences
+// do (doc/theory.md, "The time loop").
+TEST(Restart, TheWriteScheduleDoesNotChangeTheStatesWithRunTimeWrites) {
+  std::vector<CaseState> ends;
+  for (const char* interval : {"0.02", "0.01", "0.005"}) {
+    CaseRunner c("damBreak", std::string("-schedule") + interval);
+    coarseDamBreak(c, "0.1");
+    c.setEntry("system/controlDict", "writeControl", "runTime");
+    c.setEntry("system/controlDict", "writeInterval", interval);
+    ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+    const auto solver = c.run("pfemFoamLikeSolver");
+    ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+    ends.push_back(finalState(c));
+  }
+  for (std::size_t k = 1; k < ends.size(); ++k) {
+    const CaseState &a = ends[0], &b = ends[k];
+    ASSERT_EQ(a.timeIndex, b.timeIndex);  // the same steps
+    ASSERT_EQ(a.nodes.id, b.nodes.id);    // the same remeshes, merges and insertions
+    EXPECT_EQ(a.time, b.time);
+    double dx = 0, du = 0;
+    for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+      dx = std::max(dx, (a.nodes.x[i] - b.nodes.x[i]).norm());
+      du = std::max(du, (a.nodes.u[i] - b.nodes.u[i]).norm());
+    }
+    std::printf("writes every 0.02 s against schedule %zu: |dx| %.3g m, |du| %.3g m/s\n", k, dx,
+                du);
+    EXPECT_LT(dx, 1e-6);
+    EXPECT_LT(du, 1e-4);
+  }
+}
