@@ -57,7 +57,10 @@ int functionMaterial(const Dictionary& dict, const FunctionContext& context) {
     if (context.materialNames[m] == name) return int(m);
   std::string known;
   for (const auto& n : context.materialNames) known += (known.empty() ? "" : ", ") + n;
-  dict.error("material", "unknown material '" + name + "'; the phases are: " + known);
+  const std::string near = nearestKey(name, context.materialNames);
+  dict.error("material", "unknown material '" + name + "'; expected one of the phases of " +
+                             "constant/transportProperties: " + known +
+                             (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 
 namespace {

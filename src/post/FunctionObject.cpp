@@ -1,6 +1,7 @@
 #include "post/FunctionObject.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "io/NameTable.hpp"
 #include "post/CentreOfMass.hpp"
@@ -35,6 +36,18 @@ const NameTable<Factory>& functionTypes() {
 }
 
 }  // namespace
+
+std::optional<BoundingBox> caseExtent(const Nodes& nodes) {
+  if (nodes.size() == 0) return std::nullopt;
+  return boundingBox(nodes.x);
+}
+
+std::string describeExtent(const BoundingBox& extent) {
+  char text[160];
+  std::snprintf(text, sizeof text, "x from %g to %g m, y from %g to %g m", extent.min.x(),
+                extent.max.x(), extent.min.y(), extent.max.y());
+  return text;
+}
 
 std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(
     const Dictionary* functions, const FunctionContext& context,

@@ -10,10 +10,12 @@
 // Each function writes postProcessing/<name>/<startTime>/<file>.dat.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/CaseState.hpp"
+#include "geometry/Polygon.hpp"
 #include "io/Dictionary.hpp"
 
 namespace pfem {
@@ -23,7 +25,17 @@ struct FunctionContext {
   std::string startTimeName;               // names the postProcessing sub-folder
   std::vector<std::string> materialNames;  // of the case
   std::vector<std::string> patchNames;     // of the case (the walls)
+  // The box the case's walls and particles span at the start (caseExtent): a gauge or a
+  // run-up region outside it can never see the flow, so it is refused as a typing mistake.
+  // Unset: not checked.
+  std::optional<BoundingBox> extent;
 };
+
+// The bounding box of every node (walls and particles); unset when there are none.
+std::optional<BoundingBox> caseExtent(const Nodes& nodes);
+
+// "x from -600 to 2042 m, y from -122 to 600 m": the extent, for error messages.
+std::string describeExtent(const BoundingBox& extent);
 
 class FunctionObject {
  public:

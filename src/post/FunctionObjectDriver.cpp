@@ -16,9 +16,10 @@ FunctionsRun runFunctionsOverTimes(const std::filesystem::path& caseDir,
   const std::string first = times.front().name;
   CaseState state = readTimeFolder(times.front().path);
   // Built (and so checked) before any output folder is touched.
-  FunctionObjectList list(
-      functions, FunctionContext{caseDir, first, state.nodes.materialNames, state.nodes.patchNames},
-      onlyTypes);
+  FunctionObjectList list(functions,
+                          FunctionContext{caseDir, first, state.nodes.materialNames,
+                                          state.nodes.patchNames, caseExtent(state.nodes)},
+                          onlyTypes);
   if (functions)
     for (const std::string& name : functions->keys()) {
       const std::string type = functions->subDict(name).get<std::string>("type");

@@ -11,17 +11,41 @@ namespace {
 
 constexpr double none = -std::numeric_limits<double>::infinity();
 
-Polygon readRegion(const Dictionary& dict) {
+// The region; InputError when it has no area (no particle can be inside it) or lies
+// outside the case's extent (none ever will be).
+Polygon readRegion(const Dictionary& dict, const std::optional<BoundingBox>& extent) {
   const Dictionary& region = dict.subDict("region");
+  Polygon polygon;
+  std::string key;
   if (region.found("points")) {
     region.checkKeys({"points"});
-    Polygon polygon = region.get<std::vector<Vector>>("points");
+    key = "points";
+    polygon = region.get<std::vector<Vector>>("points");
     if (polygon.size() < 3 || findSelfIntersection(polygon) || signedArea(polygon) == 0.0)
       region.error("points", "expected a simple polygon with an area, its points in order");
-    return polygon;
+  } else {
+    region.checkKeys({"min", "max"});
+    key = "max";
+    const Vector min = region.get<Vector>("min"), max = region.get<Vector>("max");
+    // Said here rather than by readBox: a flat box is the usual way to give a region with
+    // no area (a wall's line instead of a band along it).
+    if (!(max.array() > min.array()).all())
+      region.error("max",
+                   "the region has no area: expected max above min in x and in y (a band "
+                   "along the slope, as min (600 0); max (1000 700);)");
+    const BoundingBox box = readBox(region);
+    polygon = {box.min, {box.max.x(), box.min.y()}, box.max, {box.min.x(), box.max.y()}};
   }
-  const BoundingBox box = readBox(region);
-  return {box.min, {box.max.x(), box.min.y()}, box.max, {box.min.x(), box.max.y()}};
+  if (extent) {
+    const BoundingBox box = boundingBox(polygon);
+    if ((box.max.array() < extent->min.array()).any() ||
+        (box.min.array() > extent->max.array()).any())
+      region.error(key,
+                   "the region is outside the case: expected it to overlap its walls and "
+                   "particles, " +
+                       describeExtent(*extent));
+  }
+  return polygon;
 }
 
 }  // namespace
@@ -43,7 +67,7 @@ double runupElevation(const Nodes& nodes, int material, const Polygon& region, b
 Runup::Runup(const std::string& name, const Dictionary& dict, const FunctionContext& context)
     : name_(name),
       material_(functionMaterial(dict, context)),
-      region_(readRegion(dict)),
+      region_(readRegion(dict, context.extent)),
       countIsolated_(!dict.getOrDefault<bool>("ignoreIsolated", true)),
       file_(postProcessingFile(context.caseDir, name, context.startTimeName, "runup.dat"),
             {"time", "elevation", "maximum", "timeOfMaximum"},

@@ -1,28 +1,56 @@
 #include "post/SurfaceElevation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
+
+#include "io/NameTable.hpp"
 
 namespace pfem {
 
 namespace {
 
-// The highest y of triangle (a, b, c) on the line x = gauge, or -infinity if it misses it.
-double topAt(const Vector& a, const Vector& b, const Vector& c, double gauge) {
-  double top = -std::numeric_limits<double>::infinity();
+constexpr double none = -std::numeric_limits<double>::infinity();
+
+// The lowest and highest y of triangle (a, b, c) on the line x = gauge ({+inf, -inf} if it
+// misses it).
+std::pair<double, double> spanAt(const Vector& a, const Vector& b, const Vector& c, double gauge) {
+  std::pair<double, double> span{-none, none};
   const Vector* corners[3] = {&a, &b, &c};
   for (int k = 0; k < 3; ++k) {
     const Vector& p = *corners[k];
     const Vector& q = *corners[(k + 1) % 3];
     const double low = std::min(p.x(), q.x()), high = std::max(p.x(), q.x());
     if (gauge < low || gauge > high) continue;
-    // The edge's height at the gauge (a vertical edge: its higher end).
-    const double y = high > low ? p.y() + (q.y() - p.y()) * (gauge - p.x()) / (q.x() - p.x())
-                                : std::max(p.y(), q.y());
-    top = std::max(top, y);
+    // The edge's height at the gauge (a vertical edge: both ends).
+    if (high > low) {
+      const double y = p.y() + (q.y() - p.y()) * (gauge - p.x()) / (q.x() - p.x());
+      span = {std::min(span.first, y), std::max(span.second, y)};
+    } else {
+      span = {std::min({span.first, p.y(), q.y()}), std::max({span.second, p.y(), q.y()})};
+    }
+  }
+  return span;
+}
+
+// The top of the lowest unbroken stretch of `spans` (the column standing on the bed).
+double columnTop(std::vector<std::pair<double, double>>& spans) {
+  if (spans.empty()) return none;
+  std::sort(spans.begin(), spans.end());
+  double top = spans.front().second;
+  for (const auto& [low, high] : spans) {
+    if (low > top) break;  // a gap: what is above is not standing on the column
+    top = std::max(top, high);
   }
   return top;
+}
+
+const NameTable<GaugeSurface>& surfaceTypes() {
+  static const NameTable<GaugeSurface> table(
+      "surface", {{"highest", GaugeSurface::highest}, {"column", GaugeSurface::column}});
+  return table;
 }
 
 std::vector<std::string> columns(const std::vector<double>& gauges) {
@@ -38,8 +66,11 @@ std::vector<std::string> columns(const std::vector<double>& gauges) {
 }  // namespace
 
 std::vector<double> surfaceElevation(const Nodes& nodes, const std::vector<Triangle>& triangles,
-                                     int material, const std::vector<double>& gauges) {
-  std::vector<double> elevation(gauges.size(), -std::numeric_limits<double>::infinity());
+                                     int material, const std::vector<double>& gauges,
+                                     GaugeSurface surface) {
+  std::vector<double> elevation(gauges.size(), none);
+  std::vector<std::vector<std::pair<double, double>>> spans(
+      surface == GaugeSurface::column ? gauges.size() : 0);
   for (const Triangle& t : triangles) {
     int particles = 0, ofMaterial = 0;
     for (int v : t) {
@@ -50,9 +81,16 @@ std::vector<double> surfaceElevation(const Nodes& nodes, const std::vector<Trian
     const Vector &a = nodes.x[t[0]], &b = nodes.x[t[1]], &c = nodes.x[t[2]];
     const double low = std::min({a.x(), b.x(), c.x()}), high = std::max({a.x(), b.x(), c.x()});
     for (std::size_t g = 0; g < gauges.size(); ++g)
-      if (gauges[g] >= low && gauges[g] <= high)
-        elevation[g] = std::max(elevation[g], topAt(a, b, c, gauges[g]));
+      if (gauges[g] >= low && gauges[g] <= high) {
+        const auto span = spanAt(a, b, c, gauges[g]);
+        if (surface == GaugeSurface::column)
+          spans[g].push_back(span);
+        else
+          elevation[g] = std::max(elevation[g], span.second);
+      }
   }
+  if (surface == GaugeSurface::column)
+    for (std::size_t g = 0; g < gauges.size(); ++g) elevation[g] = columnTop(spans[g]);
   return elevation;
 }
 
@@ -60,16 +98,34 @@ SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& di
                                    const FunctionContext& context)
     : material_(functionMaterial(dict, context)),
       gauges_(dict.get<std::vector<double>>("x")),
+      surface_(surfaceTypes().select(dict, "surface", "highest")),
       file_(postProcessingFile(context.caseDir, name, context.startTimeName, "elevation.dat"),
             columns(gauges_),
-            {"Free-surface elevation of '" + dict.get<std::string>("material") +
-             "': the top of its meshed region on the vertical line x = gauge [m] (-inf: dry)"}) {
-  dict.checkKeys({"type", "material", "x"});
+            {"Free-surface elevation of '" + dict.get<std::string>("material") + "': " +
+             (surface_ == GaugeSurface::column
+                  ? "the top of the column of its meshed region standing on the bottom of the "
+                    "vertical line x = gauge, spray above a gap left out [m] (-inf: dry)"
+                  : "the top of its meshed region on the vertical line x = gauge [m] (-inf: "
+                    "dry)")}) {
+  dict.checkKeys({"type", "material", "x", "surface"});
   if (gauges_.empty()) dict.error("x", "expected at least one gauge position, as x (0.1 0.2);");
+  // A gauge beyond every wall and particle of the case reads -inf (dry) for ever, which a
+  // run would only reveal at its end: most likely a typing mistake or a gauge given in
+  // other units or from another origin, so it is refused before the first step.
+  for (double x : gauges_) {
+    char text[96];
+    std::snprintf(text, sizeof text, "gauge x = %g", x);
+    if (!std::isfinite(x)) dict.error("x", std::string(text) + ": expected a finite position [m]");
+    if (context.extent && (x < context.extent->min.x() || x > context.extent->max.x()))
+      dict.error("x", std::string(text) +
+                          " is outside the case: expected a position within its walls and "
+                          "particles, " +
+                          describeExtent(*context.extent));
+  }
 }
 
 void SurfaceElevation::execute(const CaseState& state) {
-  last_ = surfaceElevation(state.nodes, state.triangles, material_, gauges_);
+  last_ = surfaceElevation(state.nodes, state.triangles, material_, gauges_, surface_);
   std::vector<double> row{state.time};
   row.insert(row.end(), last_.begin(), last_.end());
   file_.append(row);

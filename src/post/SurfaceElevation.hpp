@@ -6,7 +6,13 @@
 // it is the still-water level exactly; under a breaking wave it is the crest, spray in the
 // mesh included; -infinity where the line meets none of the material (a dry gauge).
 //
-//   gauges { type surfaceElevation; material water; x (0.1 0.2 0.3); }
+//   gauges { type surfaceElevation; material water; x (0.1 0.2 0.3); surface highest; }
+//
+// `surface column` reads instead the top of the lowest unbroken stretch of the material on
+// that line: the water column standing on the bed, without a sheet of spray or a plunging
+// jet that is in the mesh above a gap of air (a landslide impact throws such sheets far
+// over the gauges; a wave gauge in a flume reads the column). Both agree wherever the
+// line crosses the material once.
 //
 // Writes postProcessing/<name>/<startTime>/elevation.dat: time and one column per gauge [m].
 #include "post/DataFile.hpp"
@@ -14,9 +20,12 @@
 
 namespace pfem {
 
+enum class GaugeSurface { highest, column };
+
 // The elevation at each of `gauges` (see above).
 std::vector<double> surfaceElevation(const Nodes& nodes, const std::vector<Triangle>& triangles,
-                                     int material, const std::vector<double>& gauges);
+                                     int material, const std::vector<double>& gauges,
+                                     GaugeSurface surface = GaugeSurface::highest);
 
 class SurfaceElevation : public FunctionObject {
  public:
@@ -28,6 +37,7 @@ class SurfaceElevation : public FunctionObject {
  private:
   int material_;
   std::vector<double> gauges_;
+  GaugeSurface surface_;
   DataFile file_;
   std::vector<double> last_;
 };

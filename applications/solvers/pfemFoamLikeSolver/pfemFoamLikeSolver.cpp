@@ -153,9 +153,9 @@ int main(int argc, char** argv) {
     VolumeAudit audit(postProcessingFile(caseDir, "volume", startName, "volume.dat"),
                       state.nodes.materialNames, volumes);
     audit.restore(state);
-    FunctionObjectList functions(
-        control.functions,
-        FunctionContext{caseDir, startName, state.nodes.materialNames, state.nodes.patchNames});
+    FunctionObjectList functions(control.functions,
+                                 FunctionContext{caseDir, startName, state.nodes.materialNames,
+                                                 state.nodes.patchNames, caseExtent(state.nodes)});
     VolumeCorrection volumeCorrection(controls.volumeCorrection, audit.initial());
     volumeCorrection.setReference(audit.reference());  // less what left before a restart
     AdaptiveStep step(stepSolver, timeStep, volumeCorrection, remesher, bodyForce);
