@@ -35,16 +35,28 @@ std::pair<double, double> spanAt(const Vector& a, const Vector& b, const Vector&
   return span;
 }
 
-// The top of the lowest unbroken stretch of `spans` (the column standing on the bed).
-double columnTop(std::vector<std::pair<double, double>>& spans) {
-  if (spans.empty()) return none;
+// On one gauge's line: the stretch [low, high] of a triangle, and whether it is the
+// material's.
+struct Span {
+  double low, high;
+  bool ofMaterial;
+  bool operator<(const Span& other) const { return low < other.low; }
+};
+
+// The highest point of the material in the lowest unbroken stretch of `spans` (the column
+// of fluid standing on the bottom, whatever its materials: water over a slide's deposit is
+// one column), or -infinity when the material is not in it. Two triangles that share an
+// edge meet at the same height up to round-off (each computes the crossing from its own
+// corners), so gaps below a nanometre per kilometre are none.
+double columnTop(std::vector<Span>& spans) {
   std::sort(spans.begin(), spans.end());
-  double top = spans.front().second;
-  for (const auto& [low, high] : spans) {
-    if (low > top) break;  // a gap: what is above is not standing on the column
-    top = std::max(top, high);
+  double top = none, materialTop = none;
+  for (const Span& s : spans) {
+    if (top != none && s.low > top + 1e-12 * (1.0 + std::abs(top))) break;  // a gap
+    top = std::max(top, s.high);
+    if (s.ofMaterial) materialTop = std::max(materialTop, s.high);
   }
-  return top;
+  return materialTop;
 }
 
 const NameTable<GaugeSurface>& surfaceTypes() {
@@ -69,22 +81,23 @@ std::vector<double> surfaceElevation(const Nodes& nodes, const std::vector<Trian
                                      int material, const std::vector<double>& gauges,
                                      GaugeSurface surface) {
   std::vector<double> elevation(gauges.size(), none);
-  std::vector<std::vector<std::pair<double, double>>> spans(
-      surface == GaugeSurface::column ? gauges.size() : 0);
+  std::vector<std::vector<Span>> spans(surface == GaugeSurface::column ? gauges.size() : 0);
   for (const Triangle& t : triangles) {
     int particles = 0, ofMaterial = 0;
     for (int v : t) {
       particles += !nodes.isWall(v);
       ofMaterial += !nodes.isWall(v) && nodes.material[v] == material;
     }
-    if (2 * ofMaterial < particles) continue;
+    const bool isMaterial = 2 * ofMaterial >= particles;
+    // The column counts every triangle; the highest surface only the material's.
+    if (!isMaterial && surface != GaugeSurface::column) continue;
     const Vector &a = nodes.x[t[0]], &b = nodes.x[t[1]], &c = nodes.x[t[2]];
     const double low = std::min({a.x(), b.x(), c.x()}), high = std::max({a.x(), b.x(), c.x()});
     for (std::size_t g = 0; g < gauges.size(); ++g)
       if (gauges[g] >= low && gauges[g] <= high) {
         const auto span = spanAt(a, b, c, gauges[g]);
         if (surface == GaugeSurface::column)
-          spans[g].push_back(span);
+          spans[g].push_back({span.first, span.second, isMaterial});
         else
           elevation[g] = std::max(elevation[g], span.second);
       }
@@ -103,8 +116,9 @@ SurfaceElevation::SurfaceElevation(const std::string& name, const Dictionary& di
             columns(gauges_),
             {"Free-surface elevation of '" + dict.get<std::string>("material") + "': " +
              (surface_ == GaugeSurface::column
-                  ? "the top of the column of its meshed region standing on the bottom of the "
-                    "vertical line x = gauge, spray above a gap left out [m] (-inf: dry)"
+                  ? "on the vertical line x = gauge, its highest point in the column of mesh "
+                    "standing on the bottom (any material), spray above a gap left out [m] "
+                    "(-inf: none in the column)"
                   : "the top of its meshed region on the vertical line x = gauge [m] (-inf: "
                     "dry)")}) {
   dict.checkKeys({"type", "material", "x", "surface"});

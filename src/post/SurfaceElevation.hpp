@@ -8,11 +8,12 @@
 //
 //   gauges { type surfaceElevation; material water; x (0.1 0.2 0.3); surface highest; }
 //
-// `surface column` reads instead the top of the lowest unbroken stretch of the material on
-// that line: the water column standing on the bed, without a sheet of spray or a plunging
-// jet that is in the mesh above a gap of air (a landslide impact throws such sheets far
-// over the gauges; a wave gauge in a flume reads the column). Both agree wherever the
-// line crosses the material once.
+// `surface column` reads instead the highest point of the material in the lowest unbroken
+// stretch of mesh on that line, whatever its materials: the water standing on the bed (or
+// on a slide's deposit), without a sheet of spray or a plunging jet that is in the mesh
+// above a gap of air (a landslide impact throws such sheets far over the gauges; a wave
+// gauge in a flume reads the column). Both agree wherever the line crosses the fluid once
+// and the material is on top.
 //
 // Writes postProcessing/<name>/<startTime>/elevation.dat: time and one column per gauge [m].
 #include "post/DataFile.hpp"
