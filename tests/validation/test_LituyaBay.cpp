@@ -1,0 +1,110 @@
+// The lituyaBay tutorial (issue 11): a slide launched at 110 m/s down a 45 degree ramp into a
+// reservoir 122 m deep, at 32 m (half the tutorial's resolution, a quarter of its particles)
+// to t = 40 s: the impact, the cavity, the wave's crossing to the gauges and its run-up on
+// the headland, in about 10 s of wall time. What must hold at any resolution: the slide
+// enters at the imposed speed, the wave reaches the gauges and the headland, no particle
+// ends up behind a wall, no value is NaN, and no material loses or gains a large part of
+// its volume (see the bounds below).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "io/CaseFiles.hpp"
+#include "io/TimeNames.hpp"
+#include "support/CaseRunner.hpp"
+
+using namespace pfem;
+using pfem::test::CaseRunner;
+
+namespace {
+// How far a particle is inside the basin: its height normal to the wall below it, the
+// ramp (y = -x) up to x = 122, the bed (y = -122) to 1220, the headland (y = x - 1342) to
+// its crest at 600 m and the crest (y = 600) to its end at x = 2042; water that overtops
+// and falls off the crest's end has no wall below it (it leaves the domain at x = 2100).
+double insideBasin(const Vector& x) {
+  const double sqrt2 = std::sqrt(2.0);
+  if (x.x() <= 122) return (x.x() + x.y()) / sqrt2;
+  if (x.x() <= 1220) return x.y() + 122;
+  if (x.y() <= 600 && x.x() <= 1942) return (x.y() - x.x() + 1342) / sqrt2;
+  if (x.x() <= 2042) return x.y() - 600;
+  return std::numeric_limits<double>::infinity();
+}
+}  // namespace
+
+TEST(LituyaBay, TheSlideEntersAtItsSpeedAndItsWaveCrossesTheBay) {
+  CaseRunner c("lituyaBay", "-coarse");
+  c.setEntry("system/blockPfemMeshDict", "spacing", "32");
+  c.setEntry("system/controlDict", "endTime", "40");
+  c.setEntry("system/controlDict", "writeInterval", "1");
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+
+  // The slide's centre of mass over its first 0.5 s: 110 m/s imposed along the ramp, plus
+  // g sin(45) t = 3.5 m/s at most from gravity, less the water's drag once it enters.
+  const auto centre = CaseRunner::table(c.dir() / "postProcessing/slideCentre/0/centreOfMass.dat");
+  ASSERT_GT(centre.size(), 2u);
+  std::size_t k = 0;
+  while (k + 1 < centre.size() && centre[k + 1][0] <= 0.5) ++k;
+  const double speed = std::hypot(centre[k][1] - centre[0][1], centre[k][2] - centre[0][2]) /
+                       (centre[k][0] - centre[0][0]);
+
+  // The wave: the water column's top at the gauges (y = 0 is the still water level).
+  const auto gauges = CaseRunner::table(c.dir() / "postProcessing/gauges/0/elevation.dat");
+  ASSERT_FALSE(gauges.empty());
+  const auto runup = CaseRunner::table(c.dir() / "postProcessing/runup/0/runup.dat");
+  ASSERT_FALSE(runup.empty());
+  const double highestRunup = runup.back()[2];
+  double at600 = -1e9, at885 = -1e9;
+  for (const auto& row : gauges) {
+    if (std::isfinite(row[1])) at600 = std::max(at600, row[1]);
+    if (std::isfinite(row[2])) at885 = std::max(at885, row[2]);
+  }
+
+  // Every particle of every written folder inside the basin (a clearance of a tenth of a
+  // spacing is allowed: the wall guard keeps them 0.15 h off), and every value finite.
+  double deepest = 1e9;
+  bool finite = true;
+  for (const auto& folder : listTimeFolders(c.dir())) {
+    const CaseState state = readTimeFolder(folder.path);
+    for (std::size_t n = 0; n < state.nodes.size(); ++n) {
+      if (state.nodes.isWall(n)) continue;
+      finite = finite && std::isfinite(state.nodes.p[n]) && state.nodes.u[n].allFinite() &&
+               state.nodes.x[n].allFinite();
+      deepest = std::min(deepest, insideBasin(state.nodes.x[n]));
+    }
+  }
+
+  // The volume of each material (volume.dat: time, V_water, V_landslide, drift_water,
+  // drift_landslide, ...).
+  const auto volume = CaseRunner::table(c.dir() / "postProcessing/volume/0/volume.dat");
+  ASSERT_FALSE(volume.empty());
+  const double waterDrift = CaseRunner::maxAbs(volume, 3);
+  const double slideDrift = CaseRunner::maxAbs(volume, 4);
+
+  std::printf(
+      "slide speed over 0.5 s %.1f m/s; wave at 600 m %.0f m, at 885 m %.0f m; run-up %.0f m; "
+      "deepest particle %.2f m inside the walls; largest volume drift water %.2f%%, landslide "
+      "%.2f%%\n",
+      speed, at600, at885, highestRunup, deepest, 100 * waterDrift, 100 * slideDrift);
+  EXPECT_NEAR(speed, 110, 8);
+  // Fritz: more than 200 m at 600 m, 152 m at 885 m. At 32 m (four particles in the depth)
+  // only the crossing is asked for: a wave many times the still water's depth at both.
+  EXPECT_GT(at600, 50);
+  EXPECT_GT(at885, 50);
+  EXPECT_GT(highestRunup, 100);
+  // The wall guard keeps particles 0.15 h = 4.8 m off the walls: none may be behind one.
+  EXPECT_GT(deepest, 0);
+  EXPECT_TRUE(finite);
+  // The case runs without the volume correction (its pfemSolution says why), so these are
+  // PFEM's own drifts: water loses what leaves the domain as spray and gains where the
+  // alpha shape bridges the cavity (-10% at most here, -8% in the tutorial at 16 m); the
+  // slide gains from particles inserted along its interface with the water, which take the
+  // slide's material (+15% here, +16% at 16 m). The bounds, half as much again, catch a
+  // body that loses its particles or a mesh that swallows the bay, not percents.
+  EXPECT_LT(waterDrift, 0.15);
+  EXPECT_LT(slideDrift, 0.25);
+}
