@@ -81,11 +81,6 @@ void RunStatistics::printSummary(const CaseState& state, int timePrecision,
           "  volume correction %-10s asked for %+.3e of V0 over the run (the drift "
           "without it is about the sum of both)\n",
           audit.names()[m].c_str(), volumeCorrection.requested(m));
-  if (volumeCorrection.leftOutSteps() > 0)
-    std::printf(
-        "  volume correction left out of %ld steps that failed twice with it "
-        "(solve/AdaptiveStep.cpp)\n",
-        volumeCorrection.leftOutSteps());
   const double other =
       total - meshingSeconds_ - assemblySeconds_ - linearSolveSeconds_ - outputSeconds_;
   std::printf(

@@ -42,23 +42,10 @@ StepOutcome AdaptiveStep::solve(CaseState& state, std::vector<double>& volumes,
   // fail worse (lituyaBay at 16 m: from dt = 0.03 s at t = 2.09 s down to minDeltaT). A
   // step once halved (damBreak's) stays above the quarter, so nothing changes there.
   const double courantStep = std::max(timeStep_.unclipped(), 0.25 * timeStep_.limit());
-  // The volume correction's dilation is the one term of the continuity equation that does
-  // not shrink with the step: every shorter step is asked for the same rate. Where the mesh
-  // cannot give it (a piece whose continuity rows outnumber the velocities that could meet
-  // them: a few particles on a wall left by a run-up tongue, a wedge of a slide against a
-  // wall) only the PSPG term, tau ~ dt / (2 rho), balances those rows, so the pressure grows
-  // as 1/dt and each halved step fails worse, down to minDeltaT (lituyaBay: the step at
-  // t = 20.47 s at 16 m failed from dt = 0.016 to 1e-7 s with it and passed without it).
-  // So a step that failed twice is tried on without the dilation: the correction is a
-  // feedback on the measured volume, and the next steps ask for what this one did not.
-  // A step that fails once (damBreak's inverted slivers) is retried as before.
-  bool withoutDilation = false;
   for (;;) {
     if (remesher_.meshCount() != solvedMesh_) connectivityChanged_ = true;
     solvedMesh_ = remesher_.meshCount();
-    solver_.setDilationRates(withoutDilation
-                                 ? volumeCorrection_.leaveOut()
-                                 : volumeCorrection_.dilationRates(volumes, courantStep));
+    solver_.setDilationRates(volumeCorrection_.dilationRates(volumes, courantStep));
     // Backward Euler, with the body force's mean over the step (g itself without ground
     // motion): the ground's velocity change over the steps is the record's exactly.
     outcome.last =
@@ -70,12 +57,8 @@ StepOutcome AdaptiveStep::solve(CaseState& state, std::vector<double>& volumes,
     outcome.factorizations += outcome.last.factorizations;
     if (outcome.last.converged) break;
     ++outcome.retries;
-    const bool leaveOutNow =
-        !withoutDilation && outcome.retries >= 2 && volumeCorrection_.asksForDilation();
-    std::printf("  step at t = %.6g with dt = %.3g failed (%s): retrying with dt/2%s\n", state.time,
-                dt, outcome.last.failure.c_str(),
-                leaveOutNow ? " without the volume correction's dilation" : "");
-    withoutDilation = withoutDilation || leaveOutNow;
+    std::printf("  step at t = %.6g with dt = %.3g failed (%s): retrying with dt/2\n", state.time,
+                dt, outcome.last.failure.c_str());
     if (!timeStep_.halve()) return outcome;
     dt = timeStep_.current();
     connectivityChanged_ = true;  // the failed attempt may have left a partial factorization

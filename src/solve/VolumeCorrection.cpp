@@ -1,6 +1,5 @@
 #include "solve/VolumeCorrection.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace pfem {
@@ -31,18 +30,6 @@ const std::vector<double>& VolumeCorrection::dilationRates(const std::vector<dou
 void VolumeCorrection::stepAccepted(double dt) {
   for (std::size_t m = 0; m < initial_.size(); ++m)
     if (initial_[m] > 0) requested_[m] += rates_[m] * current_[m] * dt / initial_[m];
-}
-
-bool VolumeCorrection::asksForDilation() const {
-  for (double r : rates_)
-    if (r != 0.0) return true;
-  return false;
-}
-
-const std::vector<double>& VolumeCorrection::leaveOut() {
-  if (asksForDilation()) ++leftOut_;
-  std::fill(rates_.begin(), rates_.end(), 0.0);
-  return rates_;
 }
 
 void VolumeCorrection::setReference(const std::vector<double>& reference) {

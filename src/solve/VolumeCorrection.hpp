@@ -35,12 +35,6 @@ class VolumeCorrection {
 
   // Call once the step with those rates succeeded: adds s_m V_m dt to the volume asked for.
   void stepAccepted(double dt);
-  // Whether the last rates ask for any dilation.
-  bool asksForDilation() const;
-  // Zero rates for the rest of this step (AdaptiveStep, after the step failed twice): counted
-  // by leftOutSteps() when they were not zero already; stepAccepted then adds nothing.
-  const std::vector<double>& leaveOut();
-  long leftOutSteps() const { return leftOut_; }
   // The volumes to aim at from now on: V0 less what left the domain (VolumeAudit::reference),
   // so that water that left is not replaced (issue 12, row 14).
   void setReference(const std::vector<double>& reference);
@@ -53,7 +47,6 @@ class VolumeCorrection {
  private:
   VolumeCorrectionControls controls_;
   std::vector<double> initial_, reference_, current_, rates_, requested_;
-  long leftOut_ = 0;
 };
 
 }  // namespace pfem
