@@ -1,6 +1,5 @@
 #include "solve/AdaptiveStep.hpp"
 
-#include <algorithm>
 #include <cstdio>
 
 #include "core/InputError.hpp"
@@ -35,13 +34,7 @@ StepOutcome AdaptiveStep::solve(CaseState& state, std::vector<double>& volumes,
   StepOutcome outcome;
   outcome.remeshReason = remeshReason;
   double dt = timeStep_.propose(state.nodes, state.time, writes, bodyForce_.maxStep(state.time));
-  // The volume correction's relaxation time is relaxationSteps of this step, but never
-  // less than a quarter of the Courant limit: after failures halved the step, the growth
-  // limit keeps the proposed step small for many steps (x1.2 a step), and a relaxation time
-  // that short asks for a dilation rate ~ 1/dt, whose velocity made the next halved step
-  // fail worse (lituyaBay at 16 m: from dt = 0.03 s at t = 2.09 s down to minDeltaT). A
-  // step once halved (damBreak's) stays above the quarter, so nothing changes there.
-  const double courantStep = std::max(timeStep_.unclipped(), 0.25 * timeStep_.limit());
+  const double courantStep = timeStep_.unclipped();
   for (;;) {
     if (remesher_.meshCount() != solvedMesh_) connectivityChanged_ = true;
     solvedMesh_ = remesher_.meshCount();

@@ -70,7 +70,6 @@ TimeStepControl::TimeStepControl(const ControlDict& control, const TimeStepContr
 double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSchedule& writes,
                                 double maxStep) {
   double dt = control_.deltaT;
-  limit_ = dt;
   if (control_.adjustTimeStep) {
     double courantLimit = control_.maxDeltaT;
     for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -79,7 +78,6 @@ double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSche
         courantLimit = std::min(courantLimit, control_.maxCo * nodes.h[i] / speed);
     }
     dt = std::min({courantLimit, control_.maxDeltaT, maxStep});
-    limit_ = dt;
     if (previous_ > 0)
       dt = std::min(dt, limits_.maxIncrease * previous_);
     else

@@ -65,10 +65,6 @@ class TimeStepControl {
   double stepEnd(double time) const { return landing_ >= 0 ? landing_ : time + current_; }
   // The step before clipping to write/end times: saved in time folders for restart.
   double unclipped() const { return unclipped_; }
-  // The limit of the last proposed step without the growth limit maxIncrease: maxCo h/|u|,
-  // maxDeltaT and the ground motion's (deltaT when the step does not adjust). unclipped()
-  // stays below it for many steps after failures halved the step.
-  double limit() const { return limit_; }
   double minDeltaT() const { return limits_.minDeltaT; }
 
  private:
@@ -77,7 +73,6 @@ class TimeStepControl {
   double previous_;
   double current_ = 0.0;
   double unclipped_ = 0.0;
-  double limit_ = 0.0;
   double landing_ = -1.0;
 };
 
