@@ -186,5 +186,9 @@ for ax, (label, name) in zip(axes, instants):
 axes[-1].set_xlabel("x [m] (impact shoreline at 0; blue water, brown landslide)")
 plt.tight_layout()
 plt.savefig(os.path.join(case, "lituyaBaySnapshots.png"), dpi=100)
+# The instants, for snapshotsParaView.py (Allrun runs it when the private pvpython exists).
+with open(os.path.join(case, "lituyaBaySnapshotTimes.txt"), "w") as f:
+    for label, name in instants:
+        f.write(f"{label} {name}\n")
 print("snapshots (matplotlib, from the .vtu): " +
       ", ".join(f"{label} t = {float(name):g} s" for label, name in instants))
