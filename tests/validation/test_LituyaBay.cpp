@@ -3,14 +3,16 @@
 // to t = 40 s: the impact, the cavity, the wave's crossing to the gauges and its run-up on
 // the headland, in about 10 s of wall time. What must hold at any resolution: the slide
 // enters at the imposed speed, the wave reaches the gauges and the headland, no particle
-// ends up behind a wall, no value is NaN, and no material loses or gains a large part of
-// its volume (see the bounds below).
+// ends up behind a wall, one that leaves the domain box is removed and counted, no value is
+// NaN, and no material loses or gains a large part of its volume (see the bounds below).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <string>
 
 #include "io/CaseFiles.hpp"
 #include "io/TimeNames.hpp"
@@ -85,6 +87,17 @@ TEST(LituyaBay, TheSlideEntersAtItsSpeedAndItsWaveCrossesTheBay) {
   const double waterDrift = CaseRunner::maxAbs(volume, 3);
   const double slideDrift = CaseRunner::maxAbs(volume, 4);
 
+  // Particles that leave the domain box (spray, water off the crest's end) are removed and
+  // counted: the summary's count, and h^2 each in volume.dat's removed columns.
+  const std::string key = "left the domain, ";
+  const std::size_t at = solver.output.find(key);
+  ASSERT_NE(at, std::string::npos) << solver.output;
+  const std::size_t open = solver.output.rfind('(', at);
+  const long left = std::strtol(solver.output.c_str() + open + 1, nullptr, 10);
+  const double removedVolume = volume.back()[5] + volume.back()[6];
+  EXPECT_DOUBLE_EQ(removedVolume, left * 32.0 * 32.0);
+
+  std::printf("particles left the domain %ld (%.0f m2 removed)\n", left, removedVolume);
   std::printf(
       "slide speed over 0.5 s %.1f m/s; wave at 600 m %.0f m, at 885 m %.0f m; run-up %.0f m; "
       "deepest particle %.2f m inside the walls; largest volume drift water %.2f%%, landslide "
