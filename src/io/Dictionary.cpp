@@ -13,6 +13,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "io/DictionaryExpression.hpp"
 #include "io/DictionaryTokenizer.hpp"
 
 namespace pfem {
@@ -561,6 +562,10 @@ class DictionaryParser {
         const Token directive = next(tokenizer);
         if (directive.text == "include" || directive.text == "includeIfPresent")
           include(tokenizer, dict, directive);
+        else if (directive.text == "eval")
+          fail(directive.where,
+               "'#eval' gives a value, not entries: write it after a key, as in "
+               "'length #eval{ 2*$a };'");
         else
           refuseDirective(directive);
         continue;
@@ -710,11 +715,53 @@ class DictionaryParser {
           fail(token.where, "unexpected '" + token.text + "' with no matching opening bracket");
         break;
       case Token::Kind::directive:
+        if (token.text == "eval") return evaluate(tokenizer, token);
         refuseDirective(token);
       default:
         break;
     }
     fail(token.where, "unexpected " + token.describe());
+  }
+
+  // `#eval{ expression }` or `#eval "expression"`: one number (io/DictionaryExpression.hpp).
+  ValueItem evaluate(Tokenizer& tokenizer, const Token& directive) {
+    Tokenizer::RawText raw;
+    try {
+      raw = tokenizer.expressionText(directive);
+    } catch (const SyntaxError& error) {
+      fail(error.where, error.message);
+    }
+    lastEnd_ = raw.end;
+    // A macro inside names an entry as `$name` does elsewhere, and must be one number.
+    const dictionary_detail::MacroValue macro = [this](const std::string& name,
+                                                       const SourceLocation& where) {
+      Token token;
+      token.kind = Token::Kind::macro;
+      token.text = name;
+      token.where = where;
+      const Entry& source = resolveMacro(token);
+      const bool oneNumber = !source.isDict() && source.items_.size() == 1 &&
+                             source.items_[0].kind == ValueItem::Kind::number;
+      if (!oneNumber)
+        fail(where, "macro '$" + name + "' in #eval must name one number, but '" + source.keyPath_ +
+                        "' is " +
+                        (source.isDict() ? std::string("a sub-dictionary")
+                                         : "'" + itemsText(source.items_) + "'"));
+      return source.items_[0].number;
+    };
+    ValueItem item;
+    item.kind = ValueItem::Kind::number;
+    item.where = directive.where;
+    try {
+      item.number = dictionary_detail::evaluateExpression(raw.text, raw.start, macro);
+    } catch (const dictionary_detail::ExpressionError& error) {
+      fail(error.where, "in #eval: " + error.message);
+    }
+    item.text = dictionary_detail::formatNumber(item.number);
+    // 2*3 reads as the integer 6 where an integer is wanted; 0.5*3 does not.
+    item.isInteger = item.number == std::floor(item.number) && std::abs(item.number) < 9.0e15 &&
+                     item.text.find_first_of(".eE") == std::string::npos;
+    return item;
   }
 
   // `( ... )` or `N( ... )`; `count` is the N token.
@@ -1066,10 +1113,10 @@ class DictionaryParser {
     std::string why;
     if (name == "{")
       why = "'#{' code blocks are not supported";
-    else if (name == "calc" || name == "codeStream" || name == "eval")
+    else if (name == "calc" || name == "codeStream")
       why = "directive '#" + name +
-            "' is not supported (pfemFoam never compiles or evaluates "
-            "code from a dictionary; write the value itself)";
+            "' is not supported (pfemFoam never compiles code from a dictionary; for "
+            "arithmetic use #eval{ expression })";
     else if (name == "includeEtc" || name == "includeFunc")
       why = "directive '#" + name + "' is not supported (use #include \"file\" with a path)";
     else
@@ -1077,7 +1124,7 @@ class DictionaryParser {
     fail(directive.where,
          why +
              "; pfemFoam supports only #include \"file\" and #includeIfPresent \"file\", "
-             "between entries");
+             "between entries, and #eval{ expression } as a value");
   }
 };
 

@@ -8,8 +8,10 @@
 // to the including file) and `#includeIfPresent "file"`; `$name`, `$sub/key` and
 // `$../key` expansion (scoped like OpenFOAM: the current dictionary, then its parents);
 // quoted regex keys `"(water|mud)" { ... }` (exact keys win over regex keys, the last
-// regex defined wins); dimensioned entries `mu [1 -1 -1 0 0 0 0] 1e-3;`. Unsupported
-// directives (`#calc`, `#codeStream`, `#eval`, ...) are refused with an InputError.
+// regex defined wins); dimensioned entries `mu [1 -1 -1 0 0 0 0] 1e-3;`; OpenFOAM's
+// `#eval{ expression }` and `#eval "expression"` as a value, one number computed from
+// numbers and $macros (io/DictionaryExpression.hpp). Other directives (`#calc`,
+// `#codeStream`, ...) are refused with an InputError.
 //
 // As in OpenFOAM (default `#inputMode merge`): a later `key value;` replaces an earlier
 // one in place; a later `name { ... }` merges into an earlier sub-dictionary `name`; a

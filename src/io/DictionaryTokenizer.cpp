@@ -100,6 +100,43 @@ Token Tokenizer::next() {
   return lex();
 }
 
+Tokenizer::RawText Tokenizer::expressionText(const Token& directive) {
+  skipSpaceAndComments();
+  RawText raw;
+  if (at(0) == '"') {
+    // The string is read as any other, so it ends on its own line.
+    const Token string = lex();
+    raw.text = string.text;
+    raw.start = string.where;
+    ++raw.start.column;  // after the opening quote
+    raw.end = string.end;
+    return raw;
+  }
+  if (at(0) != '{')
+    throw SyntaxError{here(), "expected '{' or '\"' after '#" + directive.text +
+                                  "' (as in #eval{ 2*$a } or #eval \"2*$a\"), found " +
+                                  (position_ >= text_.size() ? std::string("end of file")
+                                                             : "'" + std::string(1, at(0)) + "'")};
+  const SourceLocation open = here();
+  advance();
+  raw.start = here();
+  Token text;  // take() checks control characters and the length
+  text.where = open;
+  int depth = 1;
+  while (true) {
+    if (position_ >= text_.size())
+      throw SyntaxError{open, "the '{' of '#" + directive.text +
+                                  "' opened here is not closed: found end of file, expected '}'"};
+    if (at(0) == '{') ++depth;
+    if (at(0) == '}' && --depth == 0) break;
+    take(text, "expression");
+  }
+  advance();
+  raw.text = std::move(text.text);
+  raw.end = here();
+  return raw;
+}
+
 void Tokenizer::advance() {
   if (text_[position_] == '\n') {
     ++line_;

@@ -37,6 +37,17 @@ class Tokenizer {
 
   const Token& peek();  // throws SyntaxError
   Token next();         // throws SyntaxError
+
+  // The raw text of an `#eval` expression, read just after the directive token was taken
+  // with next() (not while a token is peeked): `{ ... }` up to its matching '}' (the braces
+  // of ${name} macros nest), or a "quoted string". Throws SyntaxError when neither follows
+  // or it is not closed.
+  struct RawText {
+    std::string text;
+    SourceLocation start;  // of the first character of text
+    SourceLocation end;    // just after the closing '}' or '"'
+  };
+  RawText expressionText(const Token& directive);
   const std::string& fileName() const { return fileName_; }
 
  private:

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -644,8 +645,8 @@ TEST(Dictionary, WrongCountInCountedList) {
 }
 
 TEST(Dictionary, UnsupportedDirectivesAreRefused) {
-  for (const std::string directive : {"calc", "codeStream", "eval", "includeEtc", "includeFunc",
-                                      "inputMode", "remove", "madeUp"}) {
+  for (const std::string directive :
+       {"calc", "codeStream", "includeEtc", "includeFunc", "inputMode", "remove", "madeUp"}) {
     const InputError error = parseError("a 1;\nsub\n{\n  #" + directive + " \"x\"\n}\n");
     expectAt(error, "testDict", 4, 3, "sub");
     EXPECT_THAT(error.what(), HasSubstr("directive '#" + directive + "' is not supported"));
@@ -664,4 +665,162 @@ TEST(Dictionary, OtherStructuralErrors) {
   EXPECT_THAT(parseError("walls ( { a 1; } );\n").what(),
               HasSubstr("sub-dictionaries inside lists are not supported"));
   EXPECT_THAT(parseError("x $;\n").what(), HasSubstr("expected a name after '$'"));
+}
+
+// ---- #eval -------------------------------------------------------------------------------
+
+namespace {
+
+double evaluated(const std::string& expression, const std::string& before = "") {
+  return Dictionary::fromString(before + "x #eval{" + expression + "};\n").get<double>("x");
+}
+
+}  // namespace
+
+TEST(DictionaryEval, ArithmeticWithPrecedenceAndAssociativity) {
+  EXPECT_DOUBLE_EQ(evaluated("1 + 2*3"), 7.0);
+  EXPECT_DOUBLE_EQ(evaluated("(1 + 2)*3"), 9.0);
+  EXPECT_DOUBLE_EQ(evaluated("8 - 3 - 2"), 3.0);  // left to right
+  EXPECT_DOUBLE_EQ(evaluated("8 / 4 / 2"), 1.0);
+  EXPECT_DOUBLE_EQ(evaluated("2^3^2"), 512.0);  // right to left: 2^(3^2)
+  EXPECT_DOUBLE_EQ(evaluated("-2^2"), -4.0);    // ^ binds tighter than the sign
+  EXPECT_DOUBLE_EQ(evaluated("2^-1"), 0.5);
+  EXPECT_DOUBLE_EQ(evaluated("2*-3"), -6.0);
+  EXPECT_DOUBLE_EQ(evaluated("--3"), 3.0);
+  EXPECT_DOUBLE_EQ(evaluated("+.5e1"), 5.0);
+  EXPECT_DOUBLE_EQ(evaluated("1.5E-3 * 1e3"), 1.5);
+  EXPECT_DOUBLE_EQ(evaluated("\n  1 +\n  2\n"), 3.0);  // white space and lines anywhere
+}
+
+TEST(DictionaryEval, FunctionsAsOpenFoamNamesThem) {
+  const double pi = 3.14159265358979323846;
+  EXPECT_DOUBLE_EQ(evaluated("pi()"), pi);
+  EXPECT_DOUBLE_EQ(evaluated("degToRad(180)"), pi);
+  EXPECT_DOUBLE_EQ(evaluated("radToDeg(pi())"), 180.0);
+  EXPECT_DOUBLE_EQ(evaluated("90*degToRad()"), pi / 2);  // the factor alone, as OpenFOAM's
+  EXPECT_DOUBLE_EQ(evaluated("radToDeg()"), 180.0 / pi);
+  EXPECT_NEAR(evaluated("sin(degToRad(30))"), 0.5, 1e-15);
+  EXPECT_NEAR(evaluated("cos(pi()/3)"), 0.5, 1e-15);
+  EXPECT_NEAR(evaluated("tan(pi()/4)"), 1.0, 1e-15);
+  EXPECT_NEAR(evaluated("radToDeg(asin(0.5))"), 30.0, 1e-12);
+  EXPECT_NEAR(evaluated("radToDeg(acos(0.5))"), 60.0, 1e-12);
+  EXPECT_NEAR(evaluated("radToDeg(atan(1))"), 45.0, 1e-12);
+  EXPECT_NEAR(evaluated("radToDeg(atan2(1, -1))"), 135.0, 1e-12);
+  EXPECT_DOUBLE_EQ(evaluated("sqrt(2)^2"), 2.0000000000000004);
+  EXPECT_DOUBLE_EQ(evaluated("pow(2, 10)"), 1024.0);
+  EXPECT_DOUBLE_EQ(evaluated("exp(log(3))"), 3.0000000000000004);
+  EXPECT_DOUBLE_EQ(evaluated("log10(1000)"), 3.0);
+  EXPECT_DOUBLE_EQ(evaluated("abs(-2) + mag(-3) + sqr(2)"), 9.0);
+  EXPECT_DOUBLE_EQ(evaluated("min(3, -1, 2) + max(3, 7)"), 6.0);
+  EXPECT_DOUBLE_EQ(evaluated("hypot(3, 4)"), 5.0);
+  EXPECT_DOUBLE_EQ(evaluated("floor(2.5) + ceil(2.5) + round(2.5)"), 8.0);
+  EXPECT_DOUBLE_EQ(evaluated("cosh(0) + sinh(0) + tanh(0)"), 1.0);
+}
+
+TEST(DictionaryEval, MacrosAreExpandedWithTheirScope) {
+  EXPECT_DOUBLE_EQ(evaluated("$a * 2", "a 1.5;\n"), 3.0);
+  EXPECT_DOUBLE_EQ(evaluated("$length/2", "length 3;\n"), 1.5);  // '/' before a digit divides
+  EXPECT_DOUBLE_EQ(evaluated("${a}/$b", "a 3; b 4;\n"), 0.75);
+  EXPECT_DOUBLE_EQ(evaluated("$sub/h + 1", "sub { h 2; }\n"), 3.0);  // a scoped name
+  const Dictionary d = Dictionary::fromString(
+      "theta 30;\nflume { top #eval{ 2*sin(degToRad($theta)) }; back #eval{ -$top }; "
+      "up #eval{ $../theta + 1 }; }\n");
+  EXPECT_NEAR(d.subDict("flume").get<double>("top"), 1.0, 1e-15);
+  EXPECT_NEAR(d.subDict("flume").get<double>("back"), -1.0, 1e-15);
+  EXPECT_DOUBLE_EQ(d.subDict("flume").get<double>("up"), 31.0);
+  // An evaluated value is a macro like any other.
+  EXPECT_DOUBLE_EQ(evaluated("$b + 1", "a 2;\nb #eval{ $a^2 };\n"), 5.0);
+}
+
+TEST(DictionaryEval, QuotedFormInListsAndIntegers) {
+  const Dictionary d = Dictionary::fromString(
+      "theta 60;\n"
+      "normal (#eval \"cos(degToRad($theta))\" #eval{ -sin(degToRad($theta)) });\n"
+      "n #eval{ 2*3 };\nhalf #eval{ 3/2 };\n");
+  const pfem::Vector normal = d.get<pfem::Vector>("normal");
+  EXPECT_NEAR(normal.x(), 0.5, 1e-15);
+  EXPECT_NEAR(normal.y(), -std::sqrt(3.0) / 2, 1e-15);
+  EXPECT_EQ(d.get<int>("n"), 6);  // an integral result reads as an integer
+  EXPECT_THROW(d.get<int>("half"), InputError);
+  EXPECT_DOUBLE_EQ(d.get<double>("half"), 1.5);
+  // The value reads back exactly: the text is the shortest round-trip form.
+  EXPECT_EQ(Dictionary::fromString("x #eval{ 0.1 + 0.2 };").get<double>("x"), 0.1 + 0.2);
+}
+
+TEST(DictionaryEval, ErrorsNameTheFileTheLineAndWhatWasExpected) {
+  const InputError unknown = parseError("a 1;\nx #eval{ 2 * sine(1) };\n");
+  expectAt(unknown, "testDict", 2, 14, "x");
+  EXPECT_THAT(unknown.what(), HasSubstr("unknown function or name 'sine'; did you mean 'sin'?"));
+  const InputError missing = parseError("x #eval{ (1 + 2 };\n");
+  expectAt(missing, "testDict", 1, 17, "x");
+  EXPECT_THAT(missing.what(), HasSubstr("expected ')' to close the '(' at line 1, column 10"));
+  const InputError trailing = parseError("x #eval{ 1 2 };\n");
+  expectAt(trailing, "testDict", 1, 12, "x");
+  EXPECT_THAT(trailing.what(), HasSubstr("unexpected '2' after a complete expression"));
+  const InputError operand = parseError("x #eval{\n  1 + * 2 };\n");
+  expectAt(operand, "testDict", 2, 7, "x");
+  EXPECT_THAT(operand.what(), HasSubstr("expected a number, a $macro, a function"));
+  EXPECT_THAT(parseError("x #eval{ };\n").what(), HasSubstr("an empty expression"));
+  EXPECT_THAT(parseError("x #eval{ 2e };\n").what(), HasSubstr("bad number '2e'"));
+  EXPECT_THAT(parseError("x #eval{ pi };\n").what(), HasSubstr("(write pi())"));
+  EXPECT_THAT(parseError("x #eval{ atan2(1) };\n").what(),
+              HasSubstr("'atan2' takes 2 arguments, found 1"));
+  EXPECT_THAT(parseError("x #eval{ sin(1, 2) };\n").what(),
+              HasSubstr("'sin' takes 1 argument, found 2"));
+  EXPECT_THAT(parseError("x #eval{ min(1) };\n").what(),
+              HasSubstr("'min' takes at least 2 arguments, found 1"));
+  EXPECT_THAT(parseError("x #eval{ 1 + 2;\n").what(), HasSubstr("is not closed"));
+  EXPECT_THAT(parseError("x #eval 1 + 2;\n").what(), HasSubstr("expected '{' or '\"' after"));
+  EXPECT_THAT(parseError("x #eval \"1 + 2;\n").what(), HasSubstr("unterminated string"));
+  const InputError topLevel = parseError("#eval{ 1 };\n");
+  EXPECT_THAT(topLevel.what(), HasSubstr("'#eval' gives a value, not entries"));
+  const InputError semicolon = parseError("x #eval{ 1 }\nsub { a 1; }\n");
+  expectAt(semicolon, "testDict", 1, 13, "x");
+  EXPECT_THAT(semicolon.what(), HasSubstr("missing ';'"));
+}
+
+TEST(DictionaryEval, DivisionByZeroAndNonFiniteResultsAreRefused) {
+  const InputError zero = parseError("a 0;\nx #eval{ 1 / ($a * 2) };\n");
+  expectAt(zero, "testDict", 2, 14, "x");
+  EXPECT_THAT(zero.what(), HasSubstr("division by zero"));
+  const InputError root = parseError("x #eval{ sqrt(-1) };\n");
+  expectAt(root, "testDict", 1, 10, "x");
+  EXPECT_THAT(root.what(), HasSubstr("sqrt(-1) is not a finite number (not a number)"));
+  EXPECT_THAT(parseError("x #eval{ log(0) };\n").what(),
+              HasSubstr("log(0) is not a finite number (infinite)"));
+  EXPECT_THAT(parseError("x #eval{ asin(2) };\n").what(), HasSubstr("asin(2) is not a finite"));
+  EXPECT_THAT(parseError("x #eval{ 1e300 * 1e300 };\n").what(),
+              HasSubstr("the product is not a finite number (infinite)"));
+  EXPECT_THAT(parseError("x #eval{ 10^400 };\n").what(), HasSubstr("the power 10^400"));
+  EXPECT_THAT(parseError("x #eval{ exp(1000) - 1 };\n").what(),
+              HasSubstr("exp(1000) is not a finite"));
+}
+
+TEST(DictionaryEval, MacroErrors) {
+  const InputError undefined = parseError("theta 30;\nx #eval{ sin($thetaa) };\n");
+  expectAt(undefined, "testDict", 2, 14, "x");
+  EXPECT_THAT(undefined.what(), HasSubstr("undefined macro '$thetaa'"));
+  EXPECT_THAT(undefined.what(), HasSubstr("did you mean 'theta'?"));
+  EXPECT_THAT(parseError("p (1 2);\nx #eval{ $p };\n").what(),
+              HasSubstr("macro '$p' in #eval must name one number, but 'p' is '(1 2)'"));
+  EXPECT_THAT(parseError("s { a 1; }\nx #eval{ $s };\n").what(),
+              HasSubstr("but 's' is a sub-dictionary"));
+  EXPECT_THAT(parseError("w word;\nx #eval{ $w };\n").what(), HasSubstr("but 'w' is 'word'"));
+  EXPECT_THAT(parseError("x #eval{ $ };\n").what(), HasSubstr("expected a name after '$'"));
+  EXPECT_THAT(parseError("x #eval{ ${a };\n").what(), HasSubstr("is not closed"));
+}
+
+TEST(DictionaryEval, HostileExpressionsAreRefusedCheaply) {
+  // Deep nesting is refused before it costs stack.
+  EXPECT_THAT(
+      parseError("x #eval{ " + std::string(5000, '(') + "1" + std::string(5000, ')') + " };\n")
+          .what(),
+      HasSubstr("longer than"));
+  EXPECT_THAT(
+      parseError("x #eval{ " + std::string(200, '(') + "1" + std::string(200, ')') + " };\n")
+          .what(),
+      HasSubstr("nests more than 100 levels"));
+  EXPECT_THAT(parseError("x #eval{ " + std::string(300, '-') + "1 };\n").what(),
+              HasSubstr("nests more than 100 levels"));
+  EXPECT_THAT(parseError("x #eval{ 1 \x01 };\n").what(), HasSubstr("a control character"));
 }
