@@ -6,6 +6,7 @@
 #include "post/CentreOfMass.hpp"
 #include "post/FrontPosition.hpp"
 #include "post/ImpactForce.hpp"
+#include "post/MassInRegion.hpp"
 #include "post/Runup.hpp"
 #include "post/SurfaceElevation.hpp"
 #include "post/VelocityProfile.hpp"
@@ -28,6 +29,7 @@ const NameTable<Factory>& functionTypes() {
   static const NameTable<Factory> table("type", {{"frontPosition", &make<FrontPosition>},
                                                  {"centreOfMass", &make<CentreOfMass>},
                                                  {"impactForce", &make<ImpactForce>},
+                                                 {"massInRegion", &make<MassInRegion>},
                                                  {"runup", &make<Runup>},
                                                  {"surfaceElevation", &make<SurfaceElevation>},
                                                  {"velocityProfile", &make<VelocityProfile>}});
