@@ -14,8 +14,20 @@ bool Region::contains(const Vector& x) const {
   return (x - point).dot(normal) > 0.0;
 }
 
-RegionContent regionContent(const Nodes& nodes, int material, const Region& region) {
+RegionContent regionContent(const Nodes& nodes, const std::vector<Triangle>& triangles,
+                            int material, const Region& region) {
   RegionContent content;
+  for (const Triangle& t : triangles) {
+    int particles = 0, ofMaterial = 0;
+    for (const int v : t) {
+      particles += nodes.material[v] >= 0;
+      ofMaterial += nodes.material[v] == material;
+    }
+    if (ofMaterial == 0) continue;
+    const Vector a = nodes.x[t[0]], b = nodes.x[t[1]], c = nodes.x[t[2]];
+    if (!region.contains((a + b + c) / 3.0)) continue;
+    content.meshedArea += triangleArea(a, b, c) * ofMaterial / particles;
+  }
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (nodes.material[i] != material) continue;
     const double area = nodes.h[i] * nodes.h[i];
@@ -52,7 +64,8 @@ Region halfPlaneBeyondPatch(const CaseState& state, int patch, bool right, const
 namespace {
 
 std::vector<std::string> columnsFor(bool width) {
-  std::vector<std::string> columns{"time", "mass", "particles", "massTotal"};
+  std::vector<std::string> columns{"time", "mass", "particleMass", "particles",
+                                   "particleMassTotal"};
   if (width) columns.emplace_back("massWidth");
   return columns;
 }
@@ -100,8 +113,9 @@ MassInRegion::MassInRegion(const std::string& name, const Dictionary& dict,
       file_(postProcessingFile(context.caseDir, name, context.startTimeName, "massInRegion.dat"),
             columnsFor(dict.found("width")),
             {"Mass of '" + dict.get<std::string>("material") + "' in " + describeRegion(dict) +
-             ": rho * sum of h^2 over its particles there [kg/m of width]; particles: their "
-             "number; massTotal: the same over all its particles in the domain [kg/m]" +
+             " [kg/m of width]: mass, rho * its share of the triangles whose centroid is "
+             "there; particleMass, rho * sum of h^2 over its particles there (particles: "
+             "their number); particleMassTotal, the same over all its particles" +
              (dict.found("width") ? "; massWidth: mass times the width [kg]" : "")}) {
   dict.checkKeys({"type", "material", "box", "halfPlane", "width"});
   const Dictionary* box = dict.findDict("box");
@@ -147,11 +161,11 @@ MassInRegion::MassInRegion(const std::string& name, const Dictionary& dict,
 
 void MassInRegion::execute(const CaseState& state) {
   if (!region_) region_ = halfPlaneBeyondPatch(state, patch_, rightSide_, *halfPlaneDict_);
-  const RegionContent content = regionContent(state.nodes, material_, *region_);
-  last_ = density_ * content.area;
+  const RegionContent content = regionContent(state.nodes, state.triangles, material_, *region_);
+  last_ = density_ * content.meshedArea;
   lastTime_ = state.time;
   if (last_ > largest_) largest_ = last_, timeOfLargest_ = state.time;
-  std::vector<double> row{state.time, last_, double(content.particles),
+  std::vector<double> row{state.time, last_, density_ * content.area, double(content.particles),
                           density_ * content.totalArea};
   if (width_) row.push_back(*width_ * last_);
   file_.append(row);
@@ -165,9 +179,10 @@ std::string MassInRegion::progress() const {
 
 std::string MassInRegion::summary() const {
   char buffer[200];
-  std::snprintf(buffer, sizeof buffer,
-                "%s: largest mass in the region %.6g kg/m at t = %.6g s; at t = %.6g s %.6g kg/m",
-                name_.c_str(), largest_, timeOfLargest_, lastTime_, last_);
+  std::snprintf(
+      buffer, sizeof buffer,
+      "%s: largest meshed mass in the region %.6g kg/m at t = %.6g s; at t = %.6g s %.6g kg/m",
+      name_.c_str(), largest_, timeOfLargest_, lastTime_, last_);
   return buffer;
 }
 

@@ -1,10 +1,19 @@
 #pragma once
 // How much of a material is in a region: the sand that has passed over a wall, the part of
-// a slide that has entered a reservoir. The mass is counted on the particles, rho times
-// the sum of h^2 over the material's particles in the region (h the local spacing, the
-// area a particle stands for): the same measure the solver uses for the particles that
-// leave the domain (volume.dat's `removed_<material>`), so that the two add up, and one
-// that counts the particles in free flight, which no triangle of the mesh holds.
+// a slide that has entered a reservoir. Two measures, because neither is right everywhere:
+//
+//  - meshed: rho times the material's share of the area of the mesh triangles whose
+//    centroid is in the region (as the volume audit and centreOfMass count it). Right for a
+//    body the mesh holds (a deposit, a slide); it misses particles in free flight, which no
+//    triangle holds.
+//  - particles: rho times the sum of h^2 over the material's particles in the region (h the
+//    local spacing), the measure the solver uses for the particles that leave the domain
+//    (volume.dat's `removed_<material>`). It counts the particles in flight, but it is not
+//    conserved: a particle inserted where the flow stretches (mesh/ParticleInsertion) takes
+//    the h of its neighbours, adding h^2 that the area did not gain (in granularImpact the
+//    sum grows by up to 80% over the run).
+//
+// So for a deposit take the meshed mass, and the released mass less it for what has gone.
 //
 //   overtopped
 //   {
@@ -19,9 +28,9 @@
 //       width     0.3;                                 // optional [m]: the mass in kg too
 //   }
 //
-// Writes postProcessing/<name>/<startTime>/massInRegion.dat: time, mass [kg/m], the
-// material's particles in the region, the material's mass over all its particles [kg/m]
-// (what is left in the domain) and, with a width, the mass in the region [kg].
+// Writes postProcessing/<name>/<startTime>/massInRegion.dat: time, the meshed mass
+// [kg/m], the particle mass [kg/m], the material's particles in the region, the particle
+// mass over all its particles [kg/m] and, with a width, the meshed mass in kg.
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,14 +48,18 @@ struct Region {
   bool contains(const Vector& x) const;
 };
 
-// rho-free sums over the particles of `material` in `region`: sum of h^2 [m^2] and count;
-// and the sum of h^2 over all its particles.
+// rho-free sums for `material` in `region`: its share of the area of the triangles whose
+// centroid is in it [m^2] (a triangle's share: its area times the fraction of its particles
+// that are of the material); over its particles in it, the sum of h^2 [m^2] and their
+// number; and the sum of h^2 over all its particles.
 struct RegionContent {
+  double meshedArea = 0.0;
   double area = 0.0;
   std::size_t particles = 0;
   double totalArea = 0.0;
 };
-RegionContent regionContent(const Nodes& nodes, int material, const Region& region);
+RegionContent regionContent(const Nodes& nodes, const std::vector<Triangle>& triangles,
+                            int material, const Region& region);
 
 // The half-plane on `side` ("left" or "right") of the straight line from the first node of
 // patch `patch`'s polyline to its last, from the wall segments (which come in polyline

@@ -21,6 +21,8 @@ namespace {
 // Sand particles (material 0) at x = 0.5, 1.5, 2.5 (h = 0.1, 0.1, 0.2), a water particle at
 // x = 2.5, and a wall `obstacle` from (2, 0) up to (2, 1) in two segments, after a wall
 // `bed` from (0, 0) to (2, 0) whose last node is the obstacle's first (the bed owns it).
+// Two triangles: three sand particles around x = 0.4 (area 0.02), and two sand particles
+// with the water particle around x = 2.4 (area 0.015, two thirds of it sand).
 CaseState scene() {
   CaseState state;
   Nodes& n = state.nodes;
@@ -37,6 +39,11 @@ CaseState scene() {
   n.add(Vector(1.5, 0.1), Vector::Zero(), 0.1, int(n.size()), 0, -1, 0);
   n.add(Vector(2.5, 0.1), Vector::Zero(), 0.2, int(n.size()), 0, -1, NodeFlag::isolated);
   n.add(Vector(2.5, 0.2), Vector::Zero(), 0.1, int(n.size()), 1, -1, 0);
+  n.add(Vector(0.3, 0.1), Vector::Zero(), 0.1, int(n.size()), 0, -1, 0);
+  n.add(Vector(0.5, 0.3), Vector::Zero(), 0.1, int(n.size()), 0, -1, 0);
+  n.add(Vector(2.2, 0.1), Vector::Zero(), 0.1, int(n.size()), 0, -1, 0);
+  const int s1 = 4, s3 = 6, water = 7, s4 = 8, s5 = 9, s6 = 10;
+  state.triangles = {{s4, s1, s5}, {s6, s3, water}};
   return state;
 }
 
@@ -65,15 +72,21 @@ TEST(MassInRegion, CountsTheMaterialsParticlesInTheRegionWithTheirSpacingSquared
   const CaseState state = scene();
   Region box;
   box.box = BoundingBox{Vector(1, 0), Vector(3, 1)};
-  const RegionContent inBox = regionContent(state.nodes, 0, box);
-  EXPECT_EQ(inBox.particles, 2u);               // 1.5 and the isolated one at 2.5
-  EXPECT_NEAR(inBox.area, 0.01 + 0.04, 1e-15);  // h^2 each; water and walls never
-  EXPECT_NEAR(inBox.totalArea, 0.01 + 0.01 + 0.04, 1e-15);
+  const RegionContent inBox = regionContent(state.nodes, state.triangles, 0, box);
+  EXPECT_EQ(inBox.particles, 3u);                      // 1.5, 2.2 and the one at 2.5
+  EXPECT_NEAR(inBox.area, 0.01 + 0.01 + 0.04, 1e-15);  // h^2 each; water and walls never
+  EXPECT_NEAR(inBox.totalArea, 0.01 * 5 + 0.04, 1e-15);
+  // Meshed: two thirds of the triangle at x = 2.4 (its centroid is in the box), not the one
+  // at x = 0.4; particles in no triangle (1.5) are not in the mesh.
+  EXPECT_NEAR(inBox.meshedArea, 0.015 * 2 / 3, 1e-15);
+  Region all;
+  all.box = BoundingBox{Vector(-1, -1), Vector(4, 4)};
+  EXPECT_NEAR(regionContent(state.nodes, state.triangles, 0, all).meshedArea, 0.02 + 0.01, 1e-15);
   Region half;
   half.point = Vector(2, 0);
   half.normal = Vector(1, 0);
-  EXPECT_EQ(regionContent(state.nodes, 0, half).particles, 1u);
-  EXPECT_EQ(regionContent(state.nodes, 1, half).particles, 1u);  // the water, its own count
+  EXPECT_EQ(regionContent(state.nodes, state.triangles, 0, half).particles, 2u);
+  EXPECT_EQ(regionContent(state.nodes, state.triangles, 1, half).particles, 1u);  // the water
 }
 
 TEST(MassInRegion, TheHalfPlaneBeyondAPatchIsOnTheSideOfItsPolyline) {
@@ -104,7 +117,7 @@ TEST(MassInRegion, WritesTheMassInKgPerMetreAndOverTheWidth) {
                    c.context());
     f.execute(state);
     f.flush();
-    EXPECT_THAT(f.summary(), HasSubstr("largest mass in the region 60 kg/m at t = 0.5 s"));
+    EXPECT_THAT(f.summary(), HasSubstr("largest meshed mass in the region 15 kg/m at t = 0.5 s"));
   }
   std::ifstream in(postProcessingFile(c.dir(), "over", "0", "massInRegion.dat"));
   std::string line, last;
@@ -113,15 +126,16 @@ TEST(MassInRegion, WritesTheMassInKgPerMetreAndOverTheWidth) {
     if (line.rfind("# time", 0) == 0) header = line;
     if (!line.empty() && line[0] != '#') last = line;
   }
-  EXPECT_EQ(header, "# time mass particles massTotal massWidth");
+  EXPECT_EQ(header, "# time mass particleMass particles particleMassTotal massWidth");
   std::istringstream row(last);
-  double t, mass, particles, total, width;
-  row >> t >> mass >> particles >> total >> width;
+  double t, mass, particleMass, particles, total, width;
+  row >> t >> mass >> particleMass >> particles >> total >> width;
   EXPECT_DOUBLE_EQ(t, 0.5);
-  EXPECT_NEAR(mass, 1500 * 0.04, 1e-9);  // the isolated particle beyond the obstacle
-  EXPECT_EQ(particles, 1);
-  EXPECT_NEAR(total, 1500 * 0.06, 1e-9);
-  EXPECT_NEAR(width, 0.3 * 1500 * 0.04, 1e-9);
+  EXPECT_NEAR(mass, 1500 * 0.01, 1e-9);                   // the sand's share of the triangle at 2.4
+  EXPECT_NEAR(particleMass, 1500 * (0.01 + 0.04), 1e-9);  // the particles at 2.2 and 2.5
+  EXPECT_EQ(particles, 2);
+  EXPECT_NEAR(total, 1500 * 0.09, 1e-9);
+  EXPECT_NEAR(width, 0.3 * 1500 * 0.01, 1e-9);
 }
 
 TEST(MassInRegion, BadInputIsRefusedWithWhatWasExpected) {
