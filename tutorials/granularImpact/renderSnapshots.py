@@ -8,7 +8,7 @@ import os
 import sys
 
 from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetColorTransferFunction,
-                             PVDReader, SaveScreenshot, Show)
+                             GetScalarBar, PVDReader, SaveScreenshot, Show)
 
 case, prefix = sys.argv[1], sys.argv[2]
 asked = [float(t) for t in sys.argv[3:7]]
@@ -18,14 +18,21 @@ available = list(reader.TimestepValues)
 view = GetActiveViewOrCreate("RenderView")
 view.ViewSize = [1000, 800]
 view.OrientationAxesVisibility = 0
+if hasattr(view, "UseColorPaletteForBackground"):  # ParaView >= 5.10 needs it for Background
+    view.UseColorPaletteForBackground = 0
 view.Background = [1, 1, 1]
 display = Show(reader, view)
-display.SetRepresentationType("Surface With Edges")
+# Surface, not Surface With Edges: at this scale the edges of a 0.02 m mesh hide the colours.
+display.SetRepresentationType("Surface")
 display.LineWidth = 3
 ColorBy(display, ("POINTS", "U", "Magnitude"))
 lut = GetColorTransferFunction("U")
 lut.ApplyPreset("Viridis (matplotlib)", True)
 display.SetScalarBarVisibility(view, True)
+bar = GetScalarBar(lut, view)
+bar.Title = "|U| [m/s]"
+bar.ComponentTitle = ""
+bar.TitleColor = bar.LabelColor = [0, 0, 0]  # on the white background
 # One colour scale and one camera for all four: the largest speed of the times shown, and
 # the bounds of the first (the flume and the block) grown to hold the flow.
 largest = 0.0
