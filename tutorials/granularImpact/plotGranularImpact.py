@@ -192,8 +192,8 @@ for r in runs:
 ax.axhline(runs[0]["total0"], color="k", lw=0.8, ls="--")
 ax.set_xlabel("time after release t [s]")
 ax.set_ylabel("sand past the obstacle [kg]")
-ax.set_title(f"granularImpact: overtopped mass, the released {runs[0]['total0']:.1f} kg less "
-             "what stays behind the obstacle")
+ax.set_title(f"overtopped: the released {runs[0]['total0']:.1f} kg (dashed) less the sand "
+             "behind the obstacle")
 ax.grid(alpha=0.3)
 ax.legend()
 fig.tight_layout()
