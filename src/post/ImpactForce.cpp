@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <unordered_set>
+#include <unordered_map>
 
 #include "fem/P1Element.hpp"
 #include "geometry/Scene.hpp"
@@ -32,70 +32,188 @@ Tensor strainRateOf(const Nodes& nodes, const Triangle& t) {
 
 }  // namespace
 
-WallForce forceOnWall(const CaseState& state, const TriangleViscosity& viscosity,
+WallForce forceOnWall(const CaseState& state, const TriangleProperty& viscosity,
+                      const TriangleProperty& density, const Vector& bodyForce,
                       const std::function<bool(std::size_t segment)>& selected,
                       const fem::WallConditions* walls) {
   const Nodes& nodes = state.nodes;
+  const std::vector<Segment>& segments = state.wallSegments;
   // The nodes whose tangential traction their wall condition gives: the rotated ones.
   std::vector<fem::NodeConstraint> constraints;
   if (walls && walls->anySlip()) constraints = walls->constraints(nodes);
-  std::unordered_set<std::uint64_t> wanted;
-  for (std::size_t s = 0; s < state.wallSegments.size(); ++s)
-    if (selected(s)) wanted.insert(edgeKey(state.wallSegments[s][0], state.wallSegments[s][1]));
+  const auto rotated = [&](int v) {
+    return !constraints.empty() && constraints[std::size_t(v)].isRotated();
+  };
 
+  // The nodes of the selected segments, numbered 0..; only their reactions are needed. Each
+  // carries its reaction R, the part E of it that the wall triangles' stress gives, and the
+  // wetted length W of its segments (over which the rest R - E is shared out).
+  struct WallNode {
+    Vector reaction = Vector::Zero(), elementStress = Vector::Zero();
+    Vector friction = Vector::Zero();   // a rotated node's: its condition's tangential part
+    double wetted = 0.0, length = 0.0;  // its wetted segments', all its segments' length
+  };
+  std::vector<int> index(nodes.size(), -1);
+  std::vector<WallNode> wall;
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    if (selected(s))
+      for (const int v : segments[s])
+        if (index[std::size_t(v)] < 0)
+          index[std::size_t(v)] = int(wall.size()), wall.emplace_back();
   WallForce result;
+  if (wall.empty()) return result;
+  std::unordered_map<std::uint64_t, std::size_t> segmentOf;  // edge -> its segment
+  segmentOf.reserve(2 * segments.size());
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Segment& g = segments[s];
+    segmentOf.emplace(edgeKey(g[0], g[1]), s);
+    const double length = (nodes.x[g[1]] - nodes.x[g[0]]).norm();
+    for (const int v : g)
+      if (const int k = index[std::size_t(v)]; k >= 0) wall[std::size_t(k)].length += length;
+  }
+
+  // Per wetted segment (a triangle's edge on the wall) of the selection: its ends and length,
+  // to add each end's share of the rest once all is summed.
+  struct WettedSide {
+    int a, b;
+    double length;
+  };
+  std::vector<WettedSide> wetted;
   Vector normalSum = Vector::Zero();
+
+  fem::ElementPositions x;
+  fem::ElementVelocities u;
+  fem::ElementVector y, r;
+  fem::ElementGeometry geometry;
   for (std::size_t e = 0; e < state.triangles.size(); ++e) {
     const Triangle& t = state.triangles[e];
+    if (index[std::size_t(t[0])] < 0 && index[std::size_t(t[1])] < 0 &&
+        index[std::size_t(t[2])] < 0)
+      continue;
+    for (int k = 0; k < 3; ++k) {
+      x[k] = nodes.x[t[k]];
+      u[k] = nodes.u[t[k]];
+      y.segment<dim>(fem::localDof(k, 0)) = u[k];
+      y(fem::localDof(k, fem::pressureComponent)) = nodes.p[t[k]];
+    }
+    if (!fem::computeGeometry(x, geometry)) continue;  // a degenerate triangle carries nothing
+    // The momentum rows f - K y of the step's element at the wall nodes: what the wall must
+    // supply to hold them (their inertia is zero: u = u^n = 0 there, or normal to the wall at
+    // a slip node, so u^n = u is given and dt does not matter).
+    fem::ElementCoefficients c;
+    c.density = density(e);
+    c.viscosity = viscosity(e);
+    c.dt = 1.0;
+    c.inertiaInStabilization = false;
+    fem::computeElementResidual(geometry, c, bodyForce, u, y, r);
+    for (int k = 0; k < 3; ++k)
+      if (const int w = index[std::size_t(t[k])]; w >= 0)
+        wall[std::size_t(w)].reaction += r.segment<dim>(fem::localDof(k, 0));
+
+    // The wall triangles' stress on their wall edges (the element stress force).
+    const Tensor tau = 2.0 * c.viscosity * fem::strainRate(geometry, u);
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
       if (!nodes.isWall(a) || !nodes.isWall(b)) continue;
-      if (!wanted.count(edgeKey(a, b))) continue;
+      const auto found = segmentOf.find(edgeKey(a, b));
+      if (found == segmentOf.end()) continue;
       // Counter-clockwise triangle: the outward normal of edge a -> b is its right side.
       const Vector edge = nodes.x[b] - nodes.x[a];
       const double length = edge.norm();
       if (!(length > 0)) continue;
       const Vector normal(edge.y() / length, -edge.x() / length);
-      // tau = 2 eta D(u) of the triangle.
-      const Tensor tau = 2.0 * viscosity(e) * strainRateOf(nodes, t);
-      const Vector pressureForce = 0.5 * (nodes.p[a] + nodes.p[b]) * length * normal;
-      Vector viscousForce = -length * (tau * normal);
-      if (!constraints.empty() &&
-          (constraints[std::size_t(a)].isRotated() || constraints[std::size_t(b)].isRotated())) {
-        // Each end's half of the tangential part: the slip law's friction at a slip node (the
-        // fluid drags the wall along its slip, c(u_t) u_t per length), none at a freeSlip
-        // node, the element stress's at a held one.
+      // p linear along the edge against each end's hat function: L (2 p_a + p_b) / 6.
+      const Vector pressureA = length * (2 * nodes.p[a] + nodes.p[b]) / 6 * normal;
+      const Vector pressureB = length * (nodes.p[a] + 2 * nodes.p[b]) / 6 * normal;
+      const Vector viscousHalf = -0.5 * length * (tau * normal);
+      Vector viscousA = viscousHalf, viscousB = viscousHalf;
+      if (rotated(a) || rotated(b)) {
+        // At a slip or freeSlip node the tangential part is its condition's: the slip law's
+        // friction (the fluid drags the wall along its slip, c(u_t) u_t per length), none at
+        // a freeSlip node; a held end keeps the element stress's.
         const bool friction = walls->hasFriction(nodes, a, b);
         const Vector along = edge / length;
-        const double elementTangential = viscousForce.dot(along);
-        viscousForce -= elementTangential * along;
-        for (const int v : {a, b}) {
-          const fem::NodeConstraint& c = constraints[std::size_t(v)];
-          if (!c.isRotated()) {
-            viscousForce += 0.5 * elementTangential * along;
-            continue;
-          }
-          const Vector tangent(-c.normal.y(), c.normal.x());
+        for (auto [v, viscous] : {std::pair<int, Vector*>{a, &viscousA}, {b, &viscousB}}) {
+          if (!rotated(v)) continue;
+          *viscous -= viscous->dot(along) * along;
+          const fem::NodeConstraint& constraint = constraints[std::size_t(v)];
+          const Vector tangent(-constraint.normal.y(), constraint.normal.x());
           const fem::SlipLaw* law = (*walls)[nodes.patch[v]].friction();
           if (friction && law) {
             const double slip = nodes.u[v].dot(tangent);
-            viscousForce += 0.5 * length * law->coefficient(slip) * slip * tangent;
+            const Vector drag = 0.5 * length * law->coefficient(slip) * slip * tangent;
+            *viscous += drag;
+            if (const int w = index[std::size_t(v)]; w >= 0) wall[std::size_t(w)].friction += drag;
           }
         }
       }
-      result.pressure += pressureForce;
-      result.viscous += viscousForce;
+      for (auto [v, part] :
+           {std::pair<int, Vector>{a, pressureA + viscousA}, {b, pressureB + viscousB}})
+        if (const int w = index[std::size_t(v)]; w >= 0) {
+          wall[std::size_t(w)].elementStress += part;
+          wall[std::size_t(w)].wetted += length;
+        }
+      if (!selected(found->second)) continue;
+      wetted.push_back({a, b, length});
+      result.pressure += pressureA + pressureB;
+      result.viscous += viscousA + viscousB;
       result.wettedLength += length;
       normalSum += length * normal;
     }
   }
-  result.total = result.pressure + result.viscous;
+
+  // A rotated node holds only its normal velocity: the wall takes the normal part of its
+  // reaction, and along the wall the friction of its condition, which its tangential row
+  // balances (the pressure's push along a kinked wall is taken out there, doc/theory.md,
+  // "Boundary conditions").
+  if (!constraints.empty())
+    for (std::size_t v = 0; v < nodes.size(); ++v) {
+      const int w = index[v];
+      if (w < 0 || !rotated(int(v))) continue;
+      WallNode& node = wall[std::size_t(w)];
+      const Vector& n = constraints[v].normal;
+      node.reaction = node.reaction.dot(n) * n + node.friction;
+    }
+
+  // Each segment's force: its ends' element stress parts, and a share of each end's rest
+  // R - E in proportion to its length among the end's wetted segments (among all its
+  // segments for an end in a triangle but on no wetted segment: a front touching a wall).
+  for (const WettedSide& side : wetted)
+    for (const int v : {side.a, side.b}) {
+      const WallNode& node = wall[std::size_t(index[std::size_t(v)])];
+      result.correction += side.length / node.wetted * (node.reaction - node.elementStress);
+    }
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    if (!selected(s)) continue;
+    const double length = (nodes.x[segments[s][1]] - nodes.x[segments[s][0]]).norm();
+    for (const int v : segments[s]) {
+      const WallNode& node = wall[std::size_t(index[std::size_t(v)])];
+      if (node.wetted == 0 && node.length > 0)
+        result.correction += length / node.length * node.reaction;
+    }
+  }
+  result.total = result.pressure + result.viscous + result.correction;
   if (normalSum.norm() > 0) result.normal = normalSum.normalized();
   return result;
 }
 
 int segmentPatch(const Nodes& nodes, const Segment& segment) {
   return std::max(nodes.patch[segment[0]], nodes.patch[segment[1]]);
+}
+
+double triangleDensity(const CaseState& state, const TransportProperties& transport,
+                       std::size_t triangle) {
+  const Nodes& nodes = state.nodes;
+  std::array<int, 3> law;
+  std::array<double, 3> density;
+  std::size_t particles = 0;
+  for (const int v : state.triangles[triangle]) {
+    if (nodes.isWall(v)) continue;
+    law[particles] = nodes.material[v];
+    density[particles++] = transport.materials.at(std::size_t(nodes.material[v])).law->density();
+  }
+  if (particles == 0) return 0.0;
+  return elementDensity({law.data(), particles}, {density.data(), particles});
 }
 
 double triangleViscosity(const CaseState& state, const TransportProperties& transport,
@@ -139,7 +257,8 @@ ImpactForce::ImpactForce(const std::string& name, const Dictionary& dict,
     : name_(name),
       context_(context),
       transport_(TransportProperties::read(
-          Dictionary::fromFile(context.caseDir / "constant" / "transportProperties"))) {
+          Dictionary::fromFile(context.caseDir / "constant" / "transportProperties"))),
+      bodyForce_(BodyForce::read(context.caseDir)) {
   dict.checkKeys({"type", "patches", "segments", "box", "width", "normal"});
   patchNames_ = dict.get<std::vector<std::string>>("patches");
   if (patchNames_.empty()) dict.error("patches", "expected at least one patch, as patches (wall);");
@@ -236,7 +355,9 @@ void ImpactForce::execute(const CaseState& state) {
   const std::vector<bool> selected = selection(state);
   const WallForce force = forceOnWall(
       state, [&](std::size_t e) { return triangleViscosity(state, transport_, e); },
-      [&](std::size_t k) { return selected[k]; }, walls_ ? &*walls_ : nullptr);
+      [&](std::size_t e) { return triangleDensity(state, transport_, e); },
+      bodyForce_.at(state.time), [&](std::size_t k) { return selected[k]; },
+      walls_ ? &*walls_ : nullptr);
   if (!file_) open(state, selected, force);
   const Vector n = *normal_, t(n.y(), -n.x());
   last_ = force.total;

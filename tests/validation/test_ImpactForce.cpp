@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <unordered_map>
 
 #include "io/CaseFiles.hpp"
 #include "io/TimeNames.hpp"
@@ -31,7 +32,7 @@ CaseState lastState(const CaseRunner& c) {
 // The segments whose two nodes satisfy `where`.
 WallForce forceWhere(const CaseState& state, const std::function<bool(const Vector&)>& where) {
   return forceOnWall(
-      state, [](std::size_t) { return mu; },
+      state, [](std::size_t) { return mu; }, [](std::size_t) { return rho; }, Vector(0, -g),
       [&](std::size_t s) {
         return where(state.nodes.x[state.wallSegments[s][0]]) &&
                where(state.nodes.x[state.wallSegments[s][1]]);
@@ -149,4 +150,244 @@ TEST(ImpactForce, SegmentRangeAndBoxSelectPartsOfAPatch) {
   EXPECT_NEAR(bed.back()[2], -weight, 1e-9 * weight);
   EXPECT_NEAR(bed.back()[1], 0.0, 1e-9 * weight);
   EXPECT_NEAR(bed.back()[6], -2 * weight, 1e-9 * weight);  // FyWidth over 2 m [N]
+}
+
+namespace {
+
+// The water's momentum in a time folder, ∫ rho u dA over the mesh: for P1 velocities
+// rho A (u_1 + u_2 + u_3)/3 per triangle, which is also Σ m_a u_a with the solver's lumped
+// masses m_a (a third of each triangle's rho A to each node). Isolated particles (spray in
+// no triangle) carry no mass in the discrete equations and are left out, as there.
+Vector momentum(const CaseState& s) {
+  Vector sum = Vector::Zero();
+  for (const Triangle& t : s.triangles) {
+    const double area = triangleArea(s.nodes.x[t[0]], s.nodes.x[t[1]], s.nodes.x[t[2]]);
+    sum += rho * area / 3 * (s.nodes.u[t[0]] + s.nodes.u[t[1]] + s.nodes.u[t[2]]);
+  }
+  return sum;
+}
+
+// ∫ f dt over the rows of a table from t = 0 to `until`, trapezoidal between rows; from 0 to
+// the first row (the end of the first step: the solver's functions run after each step) the
+// first row's value, which is what backward Euler takes over that step.
+Vector integral(const std::vector<std::vector<double>>& rows, std::size_t x, std::size_t y,
+                double until) {
+  Vector sum = Vector::Zero();
+  if (rows.empty() || rows[0][0] > until) return sum;
+  sum += rows[0][0] * Vector(rows[0][x], rows[0][y]);
+  for (std::size_t k = 1; k < rows.size() && rows[k][0] <= until + 1e-12; ++k)
+    sum += 0.5 * (rows[k][0] - rows[k - 1][0]) *
+           Vector(rows[k][x] + rows[k - 1][x], rows[k][y] + rows[k - 1][y]);
+  return sum;
+}
+
+void addFunction(const CaseRunner& c, const std::string& entry) {
+  std::string control = CaseRunner::read(c.dir() / "system/controlDict");
+  control.insert(control.find('{', control.find("functions")) + 1, "\n    " + entry + "\n");
+  CaseRunner::write(c.dir() / "system/controlDict", control);
+}
+
+// The dam break onto a near wall of the impulse tests: the column of tutorials/damBreak
+// (a = 0.05715 m wide, 2a high, h = a/16) in a tank 4a long instead of 8a, so that the surge
+// hits the right wall at t = 0.18 s, runs up it and falls back within the 0.4 s run. The
+// walls are 7a high (the tutorial's 3a is overtopped at t = 0.23 s, and water that leaves
+// the domain takes its momentum with it). `walls`: the force on all of them, each step.
+void nearWallDamBreak(CaseRunner& c) {
+  c.setEntry("system/blockPfemMeshDict", "tankLength", "0.2286");
+  c.setEntry("system/blockPfemMeshDict", "tankTop", "0.4");
+  c.setEntry("system/controlDict", "endTime", "0.4");
+  addFunction(c, "walls { type impactForce; patches (tank); }");
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+  ASSERT_NE(solver.output.find("particles removed   0 "), std::string::npos) << solver.output;
+}
+
+// The momentum balance of the water over the written times of a run (every 0.01 s):
+// P(t) - P(0) = ∫ M g dt - ∫ F dt, P from the folders, F each step from `walls`, M = rho V
+// each step from the volume audit, both integrated with `integral`. Its largest error at a
+// written time, in x relative to the largest horizontal momentum of the water (the surge,
+// which the right wall takes), in y relative to the weight's impulse M g T over the run
+// (which the bed carries at rest, and the fall and the run-up take from it).
+Vector worstImbalance(const CaseRunner& c) {
+  const auto force = CaseRunner::table(c.dir() / "postProcessing/walls/0/force.dat");
+  const auto volume = CaseRunner::table(c.dir() / "postProcessing/volume/0/volume.dat");
+  EXPECT_EQ(force.size(), volume.size());
+  const auto times = listTimeFolders(c.dir());
+  const Vector P0 = momentum(readTimeFolder(times.front().path));
+  double largestP = 0, weightImpulse = 0;
+  std::vector<Vector> errors;
+  for (const TimeFolder& folder : times) {
+    if (folder.value == 0) continue;
+    const Vector P = momentum(readTimeFolder(folder.path)) - P0;
+    const Vector wall = integral(force, 1, 2, folder.value);
+    weightImpulse = rho * integral(volume, 1, 1, folder.value).x() * g;
+    errors.push_back(P - (Vector(0, -weightImpulse) - wall));
+    largestP = std::max(largestP, std::abs(P.x()));
+  }
+  Vector worst = Vector::Zero();
+  for (const Vector& e : errors) worst = worst.cwiseMax(e.cwiseAbs());
+  std::printf(
+      "largest P_x %.4f, M g T %.4f N s/m; worst imbalance %.4f (%.2f%%) in x, %.4f "
+      "(%.2f%%) in y\n",
+      largestP, weightImpulse, worst.x(), 100 * worst.x() / largestP, worst.y(),
+      100 * worst.y() / weightImpulse);
+  return Vector(worst.x() / largestP, worst.y() / weightImpulse);
+}
+
+}  // namespace
+
+// The impulse balance over the run, on freeSlip walls (constant/wallConditions): within 2%
+// in x and y at every written time. Measured 1.3% and 1.4%. What the balance does not hold
+// exactly, the force being the reaction of each step's momentum rows (which the next test
+// checks to 0.2%): P^{n+1} - P^n is Σ m (u^{n+1} - u^n) plus Σ (m^{n+1} - m^n) u^n, the
+// lumped masses redistributed as the triangles deform (the continuity equation holds per
+// node patch, not per triangle) and as the remesher triangulates afresh (with merged and
+// inserted particles, the P1 field's ∫ rho u changes); spray that leaves the mesh or lands
+// takes or brings momentum with no force; particles that the motion's guard holds off a
+// wall lose their velocity into it; the trapezoidal rule differs from backward Euler's
+// step-end value by half a step's change of F, which telescopes to almost nothing. On these
+// walls the element stress of the wall triangles alone (the force before the reaction)
+// does about as well, 1.6% and 1.4%; the next test tells the two apart.
+TEST(ImpactForce, ImpulseBalanceOfADamBreakOnFreeSlipWalls) {
+  CaseRunner c("damBreak", "-impulseFreeSlip");
+  CaseRunner::write(c.dir() / "constant/wallConditions", "tank { type freeSlip; }\n");
+  nearWallDamBreak(c);
+  const Vector worst = worstImbalance(c);
+  EXPECT_LT(worst.x(), 0.02);
+  EXPECT_LT(worst.y(), 0.02);
+}
+
+// On the tutorial's noSlip walls the remeshing loses more: each new triangulation gives the
+// held wall nodes a share of the water beside them (a third of each wall triangle's mass),
+// and its momentum goes with no force in the equations: the discrete stand-in for the
+// wall's shear in the layer the mesh cannot resolve (mu = 1e-3 Pa s, h = 3.6 mm). Over this
+// run that is about 10% of the largest horizontal momentum (0.31 N s/m of it at remeshes,
+// 0.08 as the triangles deform), and only 1.6% of the weight's impulse. So what this test
+// checks of the force is what it is responsible for: written every step, the momentum each
+// step takes from the water, Σ m_a^{n+1} (u_a^{n+1} - u_a^n) (particles matched by node id;
+// the masses of the step's mesh), summed over the run equals ∫ (M g - F) dt with the
+// step-end values backward Euler uses, within 1% of the run's scales. What is not exact:
+// the solver's tolerance, the merged particles (whose u^n is their mean, not the
+// survivor's own velocity, taken here), the inserted ones (left out), the guard.
+// Measured: 0.16% in x, 0.04% in y; the element stress alone misses by 4.8% and 3.6%. The
+// folders' balance holds in y within 2% (measured 1.6%). And the same folders give the
+// utility the function object's numbers, at every step of this dynamic run.
+TEST(ImpactForce, ImpulseOfEachStepIsTheMomentumItTakesFromTheWaterOnNoSlipWalls) {
+  CaseRunner c("damBreak", "-impulseNoSlip");
+  c.setEntry("system/controlDict", "writeControl", "timeStep");
+  c.setEntry("system/controlDict", "writeInterval", "1");
+  nearWallDamBreak(c);
+  const auto force = CaseRunner::table(c.dir() / "postProcessing/walls/0/force.dat");
+  const auto times = listTimeFolders(c.dir());
+  ASSERT_EQ(times.size(), force.size() + 1);  // 0/ and one folder per step
+  Vector taken = Vector::Zero(), impulse = Vector::Zero(), remeshed = Vector::Zero();
+  double largestP = 0, weightImpulse = 0;
+  const Vector P0 = momentum(readTimeFolder(times[0].path));
+  CaseState before = readTimeFolder(times[0].path);
+  for (std::size_t k = 1; k < times.size(); ++k) {
+    CaseState after = readTimeFolder(times[k].path);
+    const auto& row = force[k - 1];  // time Fx Fy Fn Ft, at the end of step k
+    ASSERT_NEAR(row[0], after.time, 1e-9 * after.time);
+    std::unordered_map<std::int64_t, std::size_t> previous;
+    for (std::size_t a = 0; a < before.nodes.size(); ++a) previous[before.nodes.id[a]] = a;
+    std::vector<double> mass(after.nodes.size(), 0.0);
+    double M = 0;
+    for (const Triangle& t : after.triangles) {
+      const double m =
+          rho * triangleArea(after.nodes.x[t[0]], after.nodes.x[t[1]], after.nodes.x[t[2]]) / 3;
+      for (const int v : t) mass[std::size_t(v)] += m;
+      M += 3 * m;
+    }
+    Vector step = Vector::Zero();
+    for (std::size_t a = 0; a < after.nodes.size(); ++a)
+      if (const auto found = previous.find(after.nodes.id[a]); found != previous.end())
+        step += mass[a] * (after.nodes.u[a] - before.nodes.u[found->second]);
+    const double dt = after.time - before.time;
+    taken += step;
+    impulse += dt * (Vector(0, -M * g) - Vector(row[1], row[2]));
+    weightImpulse += dt * M * g;
+    const Vector P = momentum(after) - P0;
+    remeshed = P - taken;
+    largestP = std::max(largestP, std::abs(P.x()));
+    before = std::move(after);
+  }
+  const Vector error = taken - impulse;
+  std::printf(
+      "the steps took (%.4f %.4f) N s/m, gravity less the walls gave (%.4f %.4f): "
+      "%.3f%% of the largest P_x %.4f, %.3f%% of M g T %.4f; the masses' "
+      "redistribution (remeshing, deformation) changed P by (%.4f %.4f)\n",
+      taken.x(), taken.y(), impulse.x(), impulse.y(), 100 * std::abs(error.x()) / largestP,
+      largestP, 100 * std::abs(error.y()) / weightImpulse, weightImpulse, remeshed.x(),
+      remeshed.y());
+  EXPECT_LT(std::abs(error.x()), 0.01 * largestP);
+  EXPECT_LT(std::abs(error.y()), 0.01 * weightImpulse);
+  EXPECT_LT(worstImbalance(c).y(), 0.02);
+
+  // computeImpactForce on the written folders: the function object's numbers, every step.
+  const auto utility = c.run("computeImpactForce", "-patch tank");
+  ASSERT_EQ(utility.exitStatus, 0) << utility.output;
+  const auto folders = CaseRunner::table(c.dir() / "postProcessing/impactForce_tank/0/force.dat");
+  ASSERT_EQ(folders.size(), times.size());
+  const double scale = CaseRunner::maxAbs(force, 2);
+  for (std::size_t k = 1; k < folders.size(); ++k)
+    for (int j = 0; j < 5; ++j)
+      EXPECT_NEAR(folders[k][j], force[k - 1][j], 1e-9 * scale) << "t = " << folders[k][0];
+}
+
+// A water slug hitting a wall, without gravity: a block of water b = 0.02 m thick and
+// L = 8b long, moving at v = 1 m/s, hits a vertical wall broadside and turns into two wall
+// jets, up and down. While water keeps arriving, the wall takes the slug's momentum flux,
+// F = rho b v^2 = 20 N/m (momentum balance on a control volume around the wall: the jets
+// leave along it with no normal momentum). The quasi-steady part is the window from 2 b/v
+// after the first contact (the impact's spike and the time for the stagnation flow to set
+// up over the slug's thickness) to 3 b/v before the slug's tail reaches the wall (the
+// stagnation pressure reaches a few b upstream: a slug 6b long, whose window ended 2 b/v
+// before, was 12% low over that window's last 0.02 s), contact + [0.04, 0.10] s here. The
+// mean force over the window is within 5% of rho b v^2. The wall pressure of the PFEM flow
+// scatters from step to step (remeshing at the stagnation point and where the jets turn),
+// so the mean, not each sample, is the measure; its impulse is what a wall must absorb.
+// The PFEM flow itself loses momentum at the noSlip wall (each remesh gives the held wall
+// nodes a third of their triangles' mass, whose momentum goes with no force: see
+// ImpulseOfEachStep...), a loss of first order in h: the mean was 6.6% low at h = b/10,
+// 3.3% at b/16 (the element stress alone: 10% low at b/10). Hence h = b/16, which runs in
+// about 15 s.
+TEST(ImpactForce, SlugOnAWallCarriesItsMomentumFlux) {
+  CaseRunner c("hydrostaticTank", "-slug");
+  constexpr double b = 0.02, v = 1.0, L = 8 * b, gap = 0.01;  // the slug ends 0.01 m off the wall
+  CaseRunner::write(c.dir() / "system/blockPfemMeshDict", R"(
+spacing 0.00125;  // b/16
+walls { wall { type wall; points ((0.2 -0.3) (0.2 0.3)); } }  // the fluid on its left
+bodies { slug { material water; shape box; min (0.03 -0.01); max (0.19 0.01); U (1 0); } }
+)");
+  c.setEntry("constant/g", "value", "(0 0)");
+  const double contact = gap / v, from = contact + 2 * b / v, to = contact + L / v - 3 * b / v;
+  c.setEntry("system/controlDict", "endTime", "0.11");
+  c.setEntry("system/controlDict", "writeInterval", "0.11");
+  std::string control = CaseRunner::read(c.dir() / "system/controlDict");
+  control = control.substr(0, control.find("functions")) +
+            "functions { slugForce { type impactForce; patches (wall); } }\n";
+  CaseRunner::write(c.dir() / "system/controlDict", control);
+  // The domain holds the jets along the wall (its default, the walls' box grown by a quarter,
+  // would be a sliver around the wall).
+  CaseRunner::write(c.dir() / "system/pfemSolution",
+                    CaseRunner::read(c.dir() / "system/pfemSolution") +
+                        "domain { min (0 -0.4); max (0.3 0.4); }\n");
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+  const auto force = CaseRunner::table(c.dir() / "postProcessing/slugForce/0/force.dat");
+  const double flux = rho * b * v * v;
+  std::vector<std::vector<double>> window;
+  for (const auto& row : force)
+    if (row[0] >= from && row[0] <= to) window.push_back(row);
+  ASSERT_GT(window.size(), 40u);
+  // The mean over the window: ∫ F dt / (t_last - t_first), trapezoidal.
+  const Vector impulse =
+      integral(window, 1, 2, to) - window[0][0] * Vector(window[0][1], window[0][2]);
+  const double span = window.back()[0] - window.front()[0];
+  std::printf("slug: mean Fx %.4f Fy %.4f N/m over [%.3f, %.3f] s (rho b v^2 = %.4g)\n",
+              impulse.x() / span, impulse.y() / span, from, to, flux);
+  EXPECT_NEAR(impulse.x() / span, flux, 0.05 * flux);
+  EXPECT_NEAR(impulse.y() / span, 0.0, 0.05 * flux);  // the two jets are mirror images
 }
