@@ -11,6 +11,7 @@
 
 #include "fem/P1Element.hpp"
 #include "geometry/Scene.hpp"
+#include "io/CaseFiles.hpp"
 #include "materials/ElementMaterial.hpp"
 
 namespace pfem {
@@ -293,6 +294,49 @@ ImpactForce::ImpactForce(const std::string& name, const Dictionary& dict,
     const Vector n = dict.get<Vector>("normal");
     if (!(n.norm() > 0)) dict.error("normal", "expected a non-zero vector");
     normal_ = n.normalized();
+  }
+  checkSelection(dict, readTimeFolder(context.caseDir / context.startTimeName));
+}
+
+void ImpactForce::checkSelection(const Dictionary& dict, const CaseState& start) const {
+  // The walls never move, so the start folder's segments are those of every step: a part
+  // that selects none of a patch's segments is refused here, before any result is written or
+  // replaced, rather than giving a force of zero at every step.
+  const std::vector<bool> selected = selection(start);
+  std::vector<int> count(start.nodes.patchNames.size(), 0), chosen(count.size(), 0);
+  std::vector<BoundingBox> extent(count.size(),
+                                  BoundingBox{Vector::Constant(1e300), Vector::Constant(-1e300)});
+  for (std::size_t k = 0; k < start.wallSegments.size(); ++k) {
+    const int patch = segmentPatch(start.nodes, start.wallSegments[k]);
+    if (patch < 0 || patch >= int(count.size())) continue;
+    ++count[std::size_t(patch)];
+    chosen[std::size_t(patch)] += selected[k];
+    for (const int v : start.wallSegments[k]) {
+      extent[std::size_t(patch)].min = extent[std::size_t(patch)].min.cwiseMin(start.nodes.x[v]);
+      extent[std::size_t(patch)].max = extent[std::size_t(patch)].max.cwiseMax(start.nodes.x[v]);
+    }
+  }
+  for (std::size_t k = 0; k < patches_.size(); ++k) {
+    const std::size_t patch = std::size_t(patches_[k]);
+    if (chosen[patch] > 0) continue;
+    const std::string name = "patch '" + patchNames_[k] + "'";
+    if (count[patch] == 0)
+      dict.error("patches", name +
+                                " has no wall segments of its own (its nodes belong to the "
+                                "patches it meets); expected a patch with at least one segment");
+    const std::string last = std::to_string(count[patch] - 1);
+    if (segments_ && segments_->first > count[patch] - 1)
+      dict.error("segments", "no segment (" + std::to_string(segments_->first) + " " +
+                                 std::to_string(segments_->second) + ") in " + name +
+                                 ", which has " + std::to_string(count[patch]) +
+                                 " segments; expected (first last) within 0 to " + last);
+    dict.error("box", "no segment of " + name +
+                          (segments_ ? " in segments (" + std::to_string(segments_->first) + " " +
+                                           std::to_string(segments_->second) + ")"
+                                     : std::string()) +
+                          " has its middle in the box; expected a box that meets the patch, " +
+                          "whose segments 0 to " + last + " span " + vectorText(extent[patch].min) +
+                          " to " + vectorText(extent[patch].max));
   }
 }
 

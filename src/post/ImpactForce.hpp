@@ -129,6 +129,9 @@ class ImpactForce : public FunctionObject {
  private:
   // Per wall segment: whether it is one of this function's.
   std::vector<bool> selection(const CaseState& state) const;
+  // InputError (at the key of `dict` that is wrong) unless every named patch has a
+  // selected segment in `start`.
+  void checkSelection(const Dictionary& dict, const CaseState& start) const;
   void open(const CaseState& state, const std::vector<bool>& selected, const WallForce& first);
 
   std::string name_;

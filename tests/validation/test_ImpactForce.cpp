@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <unordered_map>
 
 #include "io/CaseFiles.hpp"
@@ -390,4 +391,59 @@ bodies { slug { material water; shape box; min (0.03 -0.01); max (0.19 0.01); U 
               impulse.x() / span, impulse.y() / span, from, to, flux);
   EXPECT_NEAR(impulse.x() / span, flux, 0.05 * flux);
   EXPECT_NEAR(impulse.y() / span, 0.0, 0.05 * flux);  // the two jets are mirror images
+}
+
+// Bad input to computeImpactForce: a clear error naming the option or the file and key and
+// what was expected, exit status 1, and the results of an earlier run left byte for byte,
+// even with -overwrite (every check comes before the first output folder is touched).
+TEST(ImpactForce, UtilityRefusesBadInputAndLeavesResultsAsTheyWere) {
+  CaseRunner c("hydrostaticTank", "-badForce");
+  c.setEntry("system/blockPfemMeshDict", "spacing", "0.02");
+  c.setEntry("system/controlDict", "endTime", "0.2");
+  addFunction(c, "wallForce { type impactForce; patches (tank); }");
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  ASSERT_EQ(c.run("pfemFoamLikeSolver").exitStatus, 0);
+  ASSERT_EQ(c.run("computeImpactForce", "-patch tank").exitStatus, 0);
+  namespace fs = std::filesystem;
+  const auto results = [&] {  // every file under postProcessing/, with its bytes
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(c.dir() / "postProcessing"))
+      if (e.is_regular_file()) files[e.path().string()] = CaseRunner::read(e.path());
+    return files;
+  };
+  const auto before = results();
+  ASSERT_GE(before.size(), 3u);  // volume, wallForce, impactForce_tank
+  const std::string control = CaseRunner::read(c.dir() / "system/controlDict");
+  const auto refused = [&](const std::string& arguments, const std::vector<std::string>& says) {
+    const auto r = c.run("computeImpactForce", arguments + " -overwrite");
+    EXPECT_EQ(r.exitStatus, 1) << arguments << "\n" << r.output;
+    for (const std::string& s : says)
+      EXPECT_NE(r.output.find(s), std::string::npos) << arguments << ": " << s << "\n" << r.output;
+    EXPECT_EQ(results(), before) << arguments;
+  };
+
+  // An unknown patch: the option, the nearest name, the case's patches.
+  refused("-patch tnk", {"-patch tnk: no patch 'tnk' (did you mean 'tank'?)", "patches are: tank"});
+  // A time range with no folders: what there is.
+  refused("-patch tank -time 5:6",
+          {"-time '5:6' selects none of the 3 time folders", "case's times, 0 to 0.2"});
+  // A part of a patch with no wall segment, from controlDict: file, line, key and the
+  // patch's segments.
+  for (const auto& [entry, says] : std::vector<std::pair<std::string, std::string>>{
+           {"segments (500 600);",
+            "in 'functions/part/segments': no segment (500 600) in "
+            "patch 'tank', which has 21 segments; expected (first last) "
+            "within 0 to 20"},
+           {"box { min (5 5); max (6 6); }",
+            "in 'functions/part/box': no segment of patch 'tank' has its middle in the box; "
+            "expected a box that meets the patch, whose segments 0 to 20 span (0 0) to (0.1 "
+            "0.15)"}}) {
+    std::string text = control;
+    text.insert(text.find('{', text.find("functions")) + 1,
+                "\n    part { type impactForce; patches (tank); " + entry + " }\n");
+    CaseRunner::write(c.dir() / "system/controlDict", text);
+    refused("", {"system/controlDict:", says});
+  }
+  CaseRunner::write(c.dir() / "system/controlDict", control);
+  EXPECT_EQ(c.run("computeImpactForce", "-overwrite").exitStatus, 0);  // the case is sound
 }

@@ -2,6 +2,8 @@
 // and nothing written or overwritten.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "io/TimeNames.hpp"
 #include "support/CaseRunner.hpp"
 
@@ -244,4 +246,21 @@ TEST_F(SolverBadInput, FrictionAngleOfNinetyDegrees) {
                     "phases (water);\nwater\n{\n    transportModel BinghamMohrCoulomb;\n"
                     "    rho 1000; mu 1; phi 90; c 0; n 100;\n}\n");
   expectRefused({"transportProperties:5:", "water/phi", "[0, 90)"});
+}
+
+// An impactForce function whose part of a patch has no wall segment is refused before the
+// first step, at its key: a force of zero at every step would look like a dry wall.
+// hydrostaticTank's one patch `tank` has 21 segments at h = 0.02 (8 down its left side, 5
+// along the bed, 8 up its right side), so 500 is past them; the box lies outside the tank.
+TEST_F(SolverBadInput, ImpactForcePartWithNoWallSegment) {
+  const std::string control = CaseRunner::read(c_->dir() / "system/controlDict");
+  for (const std::string& part :
+       {std::string("segments (500 600);"), std::string("box { min (5 5); max (6 6); }")}) {
+    std::string text = control;
+    text.insert(text.find('{', text.find("functions")) + 1,
+                "\n    part { type impactForce; patches (tank); " + part + " }\n");
+    CaseRunner::write(c_->dir() / "system/controlDict", text);
+    expectRefused({"controlDict", part.substr(0, part.find(' ')), "no segment", "patch 'tank'"});
+    EXPECT_FALSE(std::filesystem::exists(c_->dir() / "postProcessing")) << part;
+  }
 }

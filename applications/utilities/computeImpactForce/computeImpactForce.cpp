@@ -4,6 +4,7 @@
 //                                                     postProcessing/impactForce_<patch>/
 //   computeImpactForce                                the controlDict's impactForce entries
 // Prints each force's largest value, its time and the last value.
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -11,8 +12,10 @@
 
 #include "core/InputError.hpp"
 #include "io/Arguments.hpp"
+#include "io/CaseFiles.hpp"
 #include "io/Dictionary.hpp"
 #include "io/Time.hpp"
+#include "io/TimeNames.hpp"
 #include "io/TimeSelection.hpp"
 #include "post/FunctionObjectDriver.hpp"
 
@@ -30,16 +33,37 @@ int main(int argc, char** argv) {
     args.addFlag("overwrite", "replace the functions' results for the first selected time");
     args.parse(argc, argv);
     const fs::path controlFile = args.caseDir() / "system" / "controlDict";
-    const std::vector<TimeFolder> times = TimeSelection::read(args).select(args.caseDir());
+    const std::vector<TimeFolder> all = listTimeFolders(args.caseDir());
+    std::vector<TimeFolder> times;
+    try {
+      times = TimeSelection::read(args).select(all);
+    } catch (const InputError& e) {
+      // Say which times there are, so that the range can be put right.
+      if (all.empty() || !args.has("time")) throw;
+      std::string text = e.what();
+      if (text.rfind("error: ", 0) == 0) text.erase(0, 7);  // InputError adds it again
+      throw InputError(text + "; expected a time or range (-time 0.1:0.5) " +
+                       "within the case's times, " + all.front().name + " to " + all.back().name);
+    }
 
     FunctionsRun run;
     if (const std::vector<std::string> patches = args.options("patch"); !patches.empty()) {
       std::string text;
+      // The walls of the first selected folder (every folder has the same): a name that is
+      // not one of them is refused here, naming the option rather than the dictionary that
+      // -patch stands for.
+      const std::vector<std::string> names = readTimeFolder(times.front().path).nodes.patchNames;
       for (const std::string& patch : patches) {
         for (char c : patch)
           if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
             throw InputError("-patch '" + patch +
                              "': a patch name is a word (letters, digits, _ - .)");
+        if (std::find(names.begin(), names.end(), patch) == names.end()) {
+          const std::string near = nearestKey(patch, names);
+          throw InputError("-patch " + patch + ": no patch '" + patch + "'" +
+                           (near.empty() ? "" : " (did you mean '" + near + "'?)") + " in " +
+                           times.front().name + "/; the case's patches are: " + joined(names, " "));
+        }
         text += "impactForce_" + patch + " { type impactForce; patches (" + patch + "); }\n";
       }
       const Dictionary functions = Dictionary::fromString(text, "-patch");
