@@ -1,7 +1,10 @@
-// The force of water at rest on its walls (src/post/ImpactForce.hpp), from the solver's own
-// time folders: on a vertical side 1/2 rho g H^2, on the bed rho g H L, on a 45 degree bank
-// 1/2 rho g H^2 / sin 45 normal to it, each within 1%. The stress of the discrete solution is
-// exact for water at rest (p linear, tau = 0), so the 1% is the margin for the waterline.
+// The force of water on its walls (src/post/ImpactForce.hpp), from the solver's own time
+// folders and its impactForce functions. At rest: on a vertical side 1/2 rho g H^2, on the bed
+// rho g H L, on a 45 degree bank 1/2 rho g H^2 / sin 45 normal to it, each within 1% (the
+// reaction is exact for water at rest, p linear and tau = 0, so the 1% is the margin for the
+// waterline), and on parts of a patch. In motion: a slug's momentum flux rho b v^2, the
+// impulse balance of a dam break onto a near wall, the utility's numbers equal to the
+// function object's at every step; and the utility's bad input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
