@@ -61,26 +61,11 @@ fi
 nValues=(1e2 1e3 1e4)
 sweepEndTime=0.2
 
-for application in blockPfemMesh pfemFoamLikeSolver; do
-  [[ -x "$bin/$application" ]] || {
-    echo "run.sh: no $bin/$application; build it or set PFEM_BIN_DIR" >&2
-    exit 1
-  }
-done
-[[ -x $python && -x /usr/bin/time ]] || { echo "run.sh: needs /usr/bin/python3 and /usr/bin/time" >&2; exit 1; }
+. "$here/../BenchmarkFunctions"
+requireApplications "$bin" blockPfemMesh pfemFoamLikeSolver
 
-work=$(mktemp -d "${TMPDIR:-/tmp}/pfemBench-landslide.XXXXXX")
-if [[ "$keep" == no ]]; then trap 'rm -rf -- "$work"' EXIT; else echo "cases in $work" >&2; fi
+makeWorkFolder landslide "$keep"
 
-# Replaces the value of the first line `KEY value;` of FILE (the rest of the line stays).
-setEntry() {
-  local file=$1 key=$2 value=$3
-  grep -Eq "^[[:space:]]*${key}[[:space:]]+[^;]*;" "$file" || {
-    echo "run.sh: no '$key ...;' line in $file" >&2
-    return 1
-  }
-  sed -E -i "0,/^([[:space:]]*)${key}[[:space:]]+[^;]*;/s//\1${key} ${value};/" "$file"
-}
 
 # Sets KEY VALUE inside the `nonlinear { }` block of system/pfemSolution of CASE (adds it
 # before the block's closing brace when it is not there).

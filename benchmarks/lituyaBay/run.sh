@@ -46,16 +46,10 @@ while (($#)); do
   shift
 done
 
-for application in blockPfemMesh pfemFoamLikeSolver; do
-  [[ -x "$bin/$application" ]] || {
-    echo "run.sh: no $bin/$application; build it or set PFEM_BIN_DIR" >&2
-    exit 1
-  }
-done
-[[ -x $python && -x /usr/bin/time ]] || { echo "run.sh: needs /usr/bin/python3 and /usr/bin/time" >&2; exit 1; }
+. "$here/../BenchmarkFunctions"
+requireApplications "$bin" blockPfemMesh pfemFoamLikeSolver
 
-work=$(mktemp -d "${TMPDIR:-/tmp}/pfemBench-lituyaBay.XXXXXX")
-if [[ "$keep" == no ]]; then trap 'rm -rf -- "$work"' EXIT; else echo "cases in $work" >&2; fi
+makeWorkFolder lituyaBay "$keep"
 out=$here
 [[ "$quick" == yes ]] && out=$work
 
