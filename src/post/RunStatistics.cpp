@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "io/TimeNames.hpp"
+#include "solve/LinearSolver.hpp"
 
 namespace pfem {
 
@@ -87,6 +88,16 @@ void RunStatistics::printSummary(const CaseState& state, int timePrecision,
       "  wall time %.3f s: meshing %.3f, assembly %.3f, linear solve %.3f, output %.3f, "
       "other %.3f\n",
       total, meshingSeconds_, assemblySeconds_, linearSolveSeconds_, outputSeconds_, other);
+  // The linear solve's split, from the solvers' own clocks (LinearSolver.hpp): which of
+  // the three grows with the size is what decides between a better factorization and fewer
+  // of them (benchmarks/scaling).
+  const LinearSolverTimes linear = linearSolverTimes();
+  std::printf(
+      "  linear solve split %.3f s: analysis %.3f (%ld), factorization %.3f (%ld), solves "
+      "%.3f (%ld)\n",
+      linear.analysisSeconds + linear.factorizationSeconds + linear.solveSeconds,
+      linear.analysisSeconds, linear.analyses, linear.factorizationSeconds, linear.factorizations,
+      linear.solveSeconds, linear.solves);
   std::printf(
       "  time folders written on a second thread in %.3f s (output above: what the steps "
       "waited for them)\n",

@@ -9,8 +9,11 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
+
+#include "core/Stopwatch.hpp"
 
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -347,7 +350,70 @@ class LdltSolver final : public LinearSolver {
   long fallbacks_ = 0;
 };
 
+// The process's totals behind linearSolverTimes(). The step solver calls its linear solver
+// from one thread; the sums are atomic only so that a solver used elsewhere (a second run in
+// one process, a test) cannot make them torn.
+struct TimeTotals {
+  std::atomic<double> analysisSeconds{0}, factorizationSeconds{0}, solveSeconds{0};
+  std::atomic<long> analyses{0}, factorizations{0}, solves{0};
+};
+TimeTotals& timeTotals() {
+  static TimeTotals totals;
+  return totals;
+}
+
+// Forwards every call to the solver it owns and adds the call's wall time to timeTotals().
+class TimedSolver final : public LinearSolver {
+ public:
+  explicit TimedSolver(std::unique_ptr<LinearSolver> inner) : inner_(std::move(inner)) {}
+  void analyzePattern(const SparseMatrix& matrix) override {
+    const Stopwatch clock;
+    inner_->analyzePattern(matrix);
+    timeTotals().analysisSeconds += clock.seconds();
+    ++timeTotals().analyses;
+  }
+  bool factorize(const SparseMatrix& matrix) override {
+    const Stopwatch clock;
+    const bool ok = inner_->factorize(matrix);
+    timeTotals().factorizationSeconds += clock.seconds();
+    ++timeTotals().factorizations;
+    failure_ = inner_->failure();
+    return ok;
+  }
+  void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
+    const Stopwatch clock;
+    inner_->solve(b, x);
+    timeTotals().solveSeconds += clock.seconds();
+    ++timeTotals().solves;
+  }
+  LinearSolverType type() const override { return inner_->type(); }
+  long fallbacks() const override { return inner_->fallbacks(); }
+
+ private:
+  std::unique_ptr<LinearSolver> inner_;
+};
+
+std::unique_ptr<LinearSolver> makeUntimedLinearSolver(LinearSolverType type) {
+  switch (type) {
+    case LinearSolverType::sparseLU:
+      return std::make_unique<SparseLUSolver>();
+    case LinearSolverType::umfpack:
+      return std::make_unique<UmfpackSolver>();
+    case LinearSolverType::klu:
+      return std::make_unique<KluSolver>();
+    case LinearSolverType::ldlt:
+      return std::make_unique<LdltSolver>();
+  }
+  throw std::logic_error("makeLinearSolver: unknown type");
+}
+
 }  // namespace
+
+LinearSolverTimes linearSolverTimes() {
+  const TimeTotals& t = timeTotals();
+  return {t.analysisSeconds.load(), t.factorizationSeconds.load(), t.solveSeconds.load(),
+          t.analyses.load(),        t.factorizations.load(),       t.solves.load()};
+}
 
 std::string_view linearSolverName(LinearSolverType type) {
   for (const auto& [t, name] : solverNames)
@@ -369,17 +435,7 @@ std::vector<std::string> linearSolverNames() {
 
 std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type) {
   keepFreedMemoryForReuse();
-  switch (type) {
-    case LinearSolverType::sparseLU:
-      return std::make_unique<SparseLUSolver>();
-    case LinearSolverType::umfpack:
-      return std::make_unique<UmfpackSolver>();
-    case LinearSolverType::klu:
-      return std::make_unique<KluSolver>();
-    case LinearSolverType::ldlt:
-      return std::make_unique<LdltSolver>();
-  }
-  throw std::logic_error("makeLinearSolver: unknown type");
+  return std::make_unique<TimedSolver>(makeUntimedLinearSolver(type));
 }
 
 }  // namespace pfem

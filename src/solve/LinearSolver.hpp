@@ -49,6 +49,19 @@ class LinearSolver {
   std::string failure_;
 };
 
+// The solver makeLinearSolver returns times its own calls (a clock read per call, nothing
+// else: the numbers it computes are the same), so that a run's summary can split "linear
+// solve" into analysis, factorization and solves without the step solver reporting them.
 std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type);
+
+// Wall seconds and calls of every solver that makeLinearSolver made in this process, since
+// its start: analyzePattern (ordering and symbolic analysis), factorize (numeric, including
+// a fallback's own analysis and factorization), solve. For the summary of a run
+// (post/RunStatistics); read from the thread that solves.
+struct LinearSolverTimes {
+  double analysisSeconds = 0, factorizationSeconds = 0, solveSeconds = 0;
+  long analyses = 0, factorizations = 0, solves = 0;
+};
+LinearSolverTimes linearSolverTimes();
 
 }  // namespace pfem

@@ -181,6 +181,30 @@ TEST(LinearSolver, LdltHandsMatricesThatAreNotQuasiDefiniteToKLU) {
   EXPECT_LT((x - exact).norm(), 1e-14);
 }
 
+// The run's summary splits the linear solve by these totals (post/RunStatistics): each call
+// counts once and no total goes down (ReportsSingularMatrices: a failure's reason still
+// comes through the timing wrapper).
+TEST(LinearSolver, TimesEachCallForTheSummary) {
+  SaddleSystem s(0.2);
+  s.assemble(1e-3, false);
+  const SparseMatrix& A = s.assembler.matrix();
+  const LinearSolverTimes before = linearSolverTimes();
+  auto solver = makeLinearSolver(LinearSolverType::ldlt);
+  solver->analyzePattern(A);
+  ASSERT_TRUE(solver->factorize(A)) << solver->failure();
+  ASSERT_TRUE(solver->factorize(A)) << solver->failure();
+  Eigen::VectorXd x;
+  solver->solve(A * manufactured(s), x);
+  EXPECT_LT(s.blockError(x, manufactured(s)), 1e-10);
+  const LinearSolverTimes after = linearSolverTimes();
+  EXPECT_EQ(after.analyses - before.analyses, 1);
+  EXPECT_EQ(after.factorizations - before.factorizations, 2);
+  EXPECT_EQ(after.solves - before.solves, 1);
+  EXPECT_GE(after.analysisSeconds, before.analysisSeconds);
+  EXPECT_GE(after.factorizationSeconds, before.factorizationSeconds);
+  EXPECT_GE(after.solveSeconds, before.solveSeconds);
+}
+
 TEST(LinearSolver, NamesRoundTrip) {
   for (LinearSolverType type : allTypes)
     EXPECT_EQ(linearSolverFromName(linearSolverName(type)), type);
