@@ -5,10 +5,16 @@
 //   linearSolverBenchmark [--sizes 8,16,32,64] [--repeat 15] [--steps 40] [--onlySteps]
 //                         [--defaultOnly]   (whole steps with the default StepSettings only:
 //                                            for profiling)
+//   linearSolverBenchmark --orderings [--sizes 64,128] [--repeat 3]
+//                         (issue 13: the symmetric system only, the present ldlt against
+//                          CHOLMOD's orderings (AMD, METIS, NESDIS) and its supernodal
+//                          factorization, with the fill; benchmarks/scaling/README.md)
 //
 // Times are CPU time of this thread (the machine is shared), the median of `repeat` runs.
 // "analyze" runs once per mesh (ordering and symbolic analysis), "factorize" once per
 // nonlinear iteration at most, "solve" once per iteration.
+#include <cholmod.h>
+
 #include <Eigen/CholmodSupport>
 #include <Eigen/KLUSupport>
 #include <Eigen/SparseCholesky>
@@ -198,6 +204,143 @@ void solverTables(const std::vector<int>& sizes, int repeat) {
   }
 }
 
+// One CHOLMOD factorization of the symmetric step matrix (its upper triangle), called
+// through the C interface so that the ordering, simplicial LDL^T against supernodal LL^T
+// and the fill can be chosen and read: Eigen's CholmodDecomposition hides the last two.
+struct CholmodRow {
+  Row row;
+  double factorNonZeros = 0, flops = 0;
+  std::string why;  // why it failed, or nothing
+};
+
+CholmodRow cholmodRow(const std::string& name, const SpMat& A, const Eigen::VectorXd& b, int repeat,
+                      int ordering, bool supernodal) {
+  CholmodRow out{{name}};
+  cholmod_common c;
+  cholmod_start(&c);
+  c.nmethods = 1;
+  c.method[0].ordering = ordering;
+  c.postorder = true;
+  c.supernodal = supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
+  c.final_ll = supernodal;  // the supernodal factorization is LL^T only (CHOLMOD's user guide)
+  c.quick_return_if_not_posdef = true;
+  // A view of A: CHOLMOD reads the upper triangle (stype 1) of the full symmetric matrix.
+  cholmod_sparse view{};
+  view.nrow = view.ncol = static_cast<size_t>(A.rows());
+  view.nzmax = static_cast<size_t>(A.nonZeros());
+  view.p = const_cast<int*>(A.outerIndexPtr());
+  view.i = const_cast<int*>(A.innerIndexPtr());
+  view.x = const_cast<double*>(A.valuePtr());
+  view.stype = 1;
+  view.itype = CHOLMOD_INT;
+  view.xtype = CHOLMOD_REAL;
+  view.dtype = CHOLMOD_DOUBLE;
+  view.sorted = true;
+  view.packed = true;
+  cholmod_factor* L = nullptr;
+  out.row.analyze = timeIt(
+      [&] {
+        if (L) cholmod_free_factor(&L, &c);
+        L = cholmod_analyze(&view, &c);
+      },
+      repeat);
+  out.factorNonZeros = c.lnz;
+  out.flops = c.fl;
+  out.row.factorize = timeIt([&] { cholmod_factorize(&view, L, &c); }, repeat);
+  if (c.status != CHOLMOD_OK || L->minor < L->n) {
+    out.why = c.status == CHOLMOD_NOT_POSDEF
+                  ? "not positive definite at column " + std::to_string(L->minor)
+                  : "status " + std::to_string(c.status);
+  } else {
+    cholmod_dense bView{};
+    bView.nrow = bView.d = bView.nzmax = static_cast<size_t>(b.size());
+    bView.ncol = 1;
+    bView.x = const_cast<double*>(b.data());
+    bView.xtype = CHOLMOD_REAL;
+    bView.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* x = nullptr;
+    out.row.solve = timeIt(
+        [&] {
+          if (x) cholmod_free_dense(&x, &c);
+          x = cholmod_solve(CHOLMOD_A, L, &bView, &c);
+        },
+        repeat);
+    accuracy(A, b, Eigen::Map<const Eigen::VectorXd>(static_cast<double*>(x->x), b.size()),
+             out.row);
+    cholmod_free_dense(&x, &c);
+  }
+  cholmod_free_factor(&L, &c);
+  cholmod_finish(&c);
+  return out;
+}
+
+// Issue 13, item 2: the orderings and the supernodal factorization at 1e4-1e5 unknowns.
+void orderingTables(const std::vector<int>& sizes, int repeat) {
+  for (int perA : sizes) {
+    const System sym = assembleSystem(perA, false);
+    std::printf(
+        "\n### a/%d: %d particles, %d nodes in the mesh, %ld unknowns, %ld non-zeros "
+        "(symmetric, includeInertia no)\n\n",
+        perA, sym.particles, sym.activeNodes, static_cast<long>(sym.matrix.rows()),
+        static_cast<long>(sym.matrix.nonZeros()));
+    std::printf(
+        "| solver | analyze ms | factorize ms | solve ms | backward error | nnz(L) | "
+        "flops (1e6) |\n|---|---:|---:|---:|---:|---:|---:|\n");
+    const Row present = pfemSolver(LinearSolverType::ldlt, sym.matrix, sym.rhs, repeat);
+    std::printf("| %-44s | %9.1f | %9.1f | %7.2f | %8.1e | (as AMD below) | |\n",
+                present.name.c_str(), 1e3 * present.analyze, 1e3 * present.factorize,
+                1e3 * present.solve, present.backwardError);
+    const struct {
+      const char* name;
+      int ordering;
+      bool supernodal;
+    } variants[] = {
+        {"CHOLMOD simplicial LDL^T, AMD", CHOLMOD_AMD, false},
+        {"CHOLMOD simplicial LDL^T, METIS", CHOLMOD_METIS, false},
+        {"CHOLMOD simplicial LDL^T, NESDIS", CHOLMOD_NESDIS, false},
+        {"CHOLMOD supernodal LL^T, AMD", CHOLMOD_AMD, true},
+        {"CHOLMOD supernodal LL^T, METIS", CHOLMOD_METIS, true},
+    };
+    // The supernodal factorization is LL^T, which the quasi-definite matrix has not. What it
+    // would cost if it had (an upper bound of a supernodal LDL^T without pivoting, as MUMPS or
+    // PARDISO do): the same pattern with SPD values, |K| made diagonally dominant.
+    SpMat spd = sym.matrix;
+    {
+      Eigen::VectorXd rowSum = Eigen::VectorXd::Zero(spd.rows());
+      for (int c = 0; c < spd.outerSize(); ++c)
+        for (SpMat::InnerIterator it(spd, c); it; ++it) rowSum[it.row()] += std::abs(it.value());
+      for (int c = 0; c < spd.outerSize(); ++c)
+        for (SpMat::InnerIterator it(spd, c); it; ++it)
+          it.valueRef() = it.row() == it.col() ? rowSum[c] + 1.0 : std::abs(it.value());
+    }
+    const Eigen::VectorXd spdRhs = spd * Eigen::VectorXd::Ones(spd.rows());
+    for (const auto& v : variants) {
+      const CholmodRow r =
+          cholmodRow(v.name, sym.matrix, sym.rhs, repeat, v.ordering, v.supernodal);
+      if (!r.why.empty())
+        std::printf("| %-44s | %9.1f | %9.1f | - | FAILED: %s | %.3g | %.4g |\n",
+                    r.row.name.c_str(), 1e3 * r.row.analyze, 1e3 * r.row.factorize, r.why.c_str(),
+                    r.factorNonZeros, 1e-6 * r.flops);
+      else
+        std::printf("| %-44s | %9.1f | %9.1f | %7.2f | %8.1e | %.3g | %.4g |\n", r.row.name.c_str(),
+                    1e3 * r.row.analyze, 1e3 * r.row.factorize, 1e3 * r.row.solve,
+                    r.row.backwardError, r.factorNonZeros, 1e-6 * r.flops);
+      std::fflush(stdout);
+    }
+    for (const int ordering : {CHOLMOD_AMD, CHOLMOD_METIS}) {
+      for (const bool supernodal : {false, true}) {
+        const std::string name = std::string(supernodal ? "supernodal LL^T" : "simplicial LDL^T") +
+                                 (ordering == CHOLMOD_AMD ? ", AMD" : ", METIS") + ", SPD values";
+        const CholmodRow r = cholmodRow(name, spd, spdRhs, repeat, ordering, supernodal);
+        std::printf("| %-44s | %9.1f | %9.1f | %7.2f | %8.1e | %.3g | %.4g |\n", r.row.name.c_str(),
+                    1e3 * r.row.analyze, 1e3 * r.row.factorize, 1e3 * r.row.solve,
+                    r.row.backwardError, r.factorNonZeros, 1e-6 * r.flops);
+        std::fflush(stdout);
+      }
+    }
+  }
+}
+
 struct StepVariant {
   LinearSolverType linear;
   NonlinearSolverType nonlinear;
@@ -293,7 +436,7 @@ std::vector<int> parseSizes(const char* text) {
 int main(int argc, char** argv) {
   std::vector<int> sizes{8, 16, 32, 64};
   int repeat = 15, steps = 40;
-  bool onlySteps = false, defaultOnly = false;
+  bool onlySteps = false, defaultOnly = false, orderings = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
       sizes = parseSizes(argv[++i]);
@@ -303,14 +446,20 @@ int main(int argc, char** argv) {
       steps = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--onlySteps"))
       onlySteps = true;
+    else if (!std::strcmp(argv[i], "--orderings"))
+      orderings = true;
     else if (!std::strcmp(argv[i], "--defaultOnly"))
       defaultOnly = onlySteps = true;
     else {
       std::fprintf(stderr,
                    "usage: linearSolverBenchmark [--sizes 8,16,32,64] [--repeat 15] "
-                   "[--steps 40] [--onlySteps] [--defaultOnly]\n");
+                   "[--steps 40] [--onlySteps] [--defaultOnly] [--orderings]\n");
       return 1;
     }
+  }
+  if (orderings) {
+    orderingTables(sizes, repeat);
+    return 0;
   }
   if (!onlySteps) solverTables(sizes, repeat);
   stepTables(sizes, steps, defaultOnly);
