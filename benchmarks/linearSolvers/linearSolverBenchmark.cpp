@@ -8,7 +8,8 @@
 //   linearSolverBenchmark --orderings [--sizes 64,128] [--repeat 3]
 //                         (issue 13: the symmetric system only, the present ldlt against
 //                          CHOLMOD's orderings (AMD, METIS, NESDIS) and its supernodal
-//                          factorization, with the fill; benchmarks/scaling/README.md)
+//                          factorization, with the fill; benchmarks/scaling/README.md;
+//                          --spdOnly: the rows on SPD values only, to compare BLAS libraries)
 //
 // Times are CPU time of this thread (the machine is shared), the median of `repeat` runs.
 // "analyze" runs once per mesh (ordering and symbolic analysis), "factorize" once per
@@ -112,8 +113,12 @@ struct Row {
 // Normwise backward error ||Ax - b|| / (||A|| ||x|| + ||b||) in the max norm.
 void accuracy(const SpMat& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x, Row& row) {
   const Eigen::VectorXd r = A * x - b;
-  double normA = 0;
-  for (int i = 0; i < A.rows(); ++i) normA = std::max(normA, A.row(i).cwiseAbs().sum());
+  // The row sums in one pass over the columns: A.row(i) of a column-major matrix scans all
+  // of A, which made this O(n nnz), minutes at 1e5 unknowns.
+  Eigen::VectorXd rowSums = Eigen::VectorXd::Zero(A.rows());
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (SpMat::InnerIterator it(A, c); it; ++it) rowSums[it.row()] += std::abs(it.value());
+  const double normA = rowSums.size() ? rowSums.maxCoeff() : 0.0;
   row.backwardError = r.lpNorm<Eigen::Infinity>() /
                       (normA * x.lpNorm<Eigen::Infinity>() + b.lpNorm<Eigen::Infinity>());
 }
@@ -275,7 +280,8 @@ CholmodRow cholmodRow(const std::string& name, const SpMat& A, const Eigen::Vect
 }
 
 // Issue 13, item 2: the orderings and the supernodal factorization at 1e4-1e5 unknowns.
-void orderingTables(const std::vector<int>& sizes, int repeat) {
+// spdOnly: only the rows on SPD values (to compare BLAS libraries without the long rest).
+void orderingTables(const std::vector<int>& sizes, int repeat, bool spdOnly) {
   for (int perA : sizes) {
     const System sym = assembleSystem(perA, false);
     std::printf(
@@ -286,10 +292,12 @@ void orderingTables(const std::vector<int>& sizes, int repeat) {
     std::printf(
         "| solver | analyze ms | factorize ms | solve ms | backward error | nnz(L) | "
         "flops (1e6) |\n|---|---:|---:|---:|---:|---:|---:|\n");
-    const Row present = pfemSolver(LinearSolverType::ldlt, sym.matrix, sym.rhs, repeat);
-    std::printf("| %-44s | %9.1f | %9.1f | %7.2f | %8.1e | (as AMD below) | |\n",
-                present.name.c_str(), 1e3 * present.analyze, 1e3 * present.factorize,
-                1e3 * present.solve, present.backwardError);
+    const Row present =
+        spdOnly ? Row{} : pfemSolver(LinearSolverType::ldlt, sym.matrix, sym.rhs, repeat);
+    if (!spdOnly)
+      std::printf("| %-44s | %9.1f | %9.1f | %7.2f | %8.1e | (as AMD below) | |\n",
+                  present.name.c_str(), 1e3 * present.analyze, 1e3 * present.factorize,
+                  1e3 * present.solve, present.backwardError);
     const struct {
       const char* name;
       int ordering;
@@ -315,6 +323,7 @@ void orderingTables(const std::vector<int>& sizes, int repeat) {
     }
     const Eigen::VectorXd spdRhs = spd * Eigen::VectorXd::Ones(spd.rows());
     for (const auto& v : variants) {
+      if (spdOnly) break;
       const CholmodRow r =
           cholmodRow(v.name, sym.matrix, sym.rhs, repeat, v.ordering, v.supernodal);
       if (!r.why.empty())
@@ -436,7 +445,7 @@ std::vector<int> parseSizes(const char* text) {
 int main(int argc, char** argv) {
   std::vector<int> sizes{8, 16, 32, 64};
   int repeat = 15, steps = 40;
-  bool onlySteps = false, defaultOnly = false, orderings = false;
+  bool onlySteps = false, defaultOnly = false, orderings = false, spdOnly = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
       sizes = parseSizes(argv[++i]);
@@ -448,17 +457,19 @@ int main(int argc, char** argv) {
       onlySteps = true;
     else if (!std::strcmp(argv[i], "--orderings"))
       orderings = true;
+    else if (!std::strcmp(argv[i], "--spdOnly"))
+      orderings = spdOnly = true;
     else if (!std::strcmp(argv[i], "--defaultOnly"))
       defaultOnly = onlySteps = true;
     else {
       std::fprintf(stderr,
                    "usage: linearSolverBenchmark [--sizes 8,16,32,64] [--repeat 15] "
-                   "[--steps 40] [--onlySteps] [--defaultOnly] [--orderings]\n");
+                   "[--steps 40] [--onlySteps] [--defaultOnly] [--orderings] [--spdOnly]\n");
       return 1;
     }
   }
   if (orderings) {
-    orderingTables(sizes, repeat);
+    orderingTables(sizes, repeat, spdOnly);
     return 0;
   }
   if (!onlySteps) solverTables(sizes, repeat);
