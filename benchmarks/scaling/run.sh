@@ -88,7 +88,7 @@ hostSpeed() {
 data=$out/results.tsv
 {
   echo "# host: $(nproc) cores; awk loop before the runs $(hostSpeed) s; load $(cut -d' ' -f1-3 /proc/loadavg)"
-  echo "# source: $(git -C "$repo" rev-parse --short HEAD 2>/dev/null || echo unknown); applications: $bin; $(date -u '+%Y-%m-%d %H:%M UTC')"
+  echo "# source: $(git -C "$repo" describe --always --dirty 2>/dev/null || echo unknown); applications: $bin; $(date -u '+%Y-%m-%d %H:%M UTC')"
   printf 'case\tlevel\tendTime\tnodesStart\tparticlesStart\tnodesEnd\tadded\tmerged\tremoved\tsteps\tretries\titerPerStep\tfactorizations\tremeshes\twall\tmeshing\tassembly\tlinearSolve\tanalysis\tfactorization\tsolves\toutput\telapsed\tuser\tmaxRssKiB\tstatus\n'
 } >"$data"
 failed=0
