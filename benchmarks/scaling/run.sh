@@ -33,7 +33,7 @@ usage() {
   cat <<USAGE
 Usage: benchmarks/scaling/run.sh [-quick] [-keep] [-runs "CASE LEVEL END;..."] [-help]
 
-  -quick  damBreak a/16 and a/32 to 0.03 s, the landslide at 0.04 m to 0.05 s (a minute);
+  -quick  damBreak a/16 and a/32 to 0.03 s, the landslide at 0.04 m to 0.05 s (seconds);
           results into the temporary folder
   -keep   keep the temporary case folders (their path is printed)
   -runs   the runs, separated by ';', each "damBreak N END" (spacing a/N) or
