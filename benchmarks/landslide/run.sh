@@ -84,7 +84,6 @@ copyCase() {  # TUTORIAL DIR: the inputs only
   cp "$repo/tutorials/$1"/*.py "$2/" 2>/dev/null || true
 }
 
-firstMatch() { sed -En "s/$2/\1/p" "$1" | head -n 1; }
 
 failures=()
 fail() {

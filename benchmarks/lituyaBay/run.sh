@@ -53,7 +53,6 @@ makeWorkFolder lituyaBay "$keep"
 out=$here
 [[ "$quick" == yes ]] && out=$work
 
-firstMatch() { sed -En "s/$2/\1/p" "$1" | head -n 1; }
 
 data=$out/results.tsv
 printf 'spacing\tparticles\tsteps\tretries\titerPerStep\tremeshes\tleftDomain\tsolverWall\tlinearSolve\tassembly\tmeshing\telapsed\tuserCPU\tstatus\teta600\tt600\teta885\tt885\trunup\ttRunup\tslideTop\tdriftWater\tdriftSlide\n' >"$data"

@@ -68,7 +68,6 @@ makeWorkFolder scaling "$keep"
 out=$here
 [[ "$quick" == yes ]] && out=$work
 
-firstMatch() { sed -En "s/$2/\1/p" "$1" | head -n 1; }
 
 # The solver runs at niceness 10 (the machine is shared), not more: a run.sh started under
 # `nice` would otherwise put it at 19, where the other niced jobs starve it of the CPU.
