@@ -69,9 +69,14 @@ std::vector<TimeFolder> TimeSelection::select(const std::vector<TimeFolder>& fol
     }
   }
   if (selected.empty())
-    throw InputError(folders.empty() ? std::string("no time folders in the case")
-                                     : "-time '" + text_ + "' selects none of the " +
-                                           std::to_string(folders.size()) + " time folders");
+    // Say which times there are, so that the range can be put right.
+    throw InputError(folders.empty()
+                         ? std::string("no time folders in the case")
+                         : "-time '" + text_ + "' selects none of the " +
+                               std::to_string(folders.size()) +
+                               " time folders; expected a time or range (-time 0.1:0.5) within "
+                               "the case's times, " +
+                               folders.front().name + " to " + folders.back().name);
   return selected;
 }
 

@@ -37,4 +37,9 @@ TEST(PfemPostProcess, GivesTheSolversValuesAtTheWrittenTimes) {
   const auto none = c.run("pfemPostProcess", "-time 7");
   EXPECT_EQ(none.exitStatus, 1);
   EXPECT_NE(none.output.find("selects none"), std::string::npos) << none.output;
+  // ... and says which times the case has, so that the range can be put right.
+  EXPECT_NE(none.output.find("within the case's times, 0 to "), std::string::npos) << none.output;
+  const auto probe = c.run("probeRunup", "-time 7");
+  EXPECT_EQ(probe.exitStatus, 1);
+  EXPECT_NE(probe.output.find("within the case's times, 0 to "), std::string::npos) << probe.output;
 }

@@ -34,17 +34,7 @@ int main(int argc, char** argv) {
     args.parse(argc, argv);
     const fs::path controlFile = args.caseDir() / "system" / "controlDict";
     const std::vector<TimeFolder> all = listTimeFolders(args.caseDir());
-    std::vector<TimeFolder> times;
-    try {
-      times = TimeSelection::read(args).select(all);
-    } catch (const InputError& e) {
-      // Say which times there are, so that the range can be put right.
-      if (all.empty() || !args.has("time")) throw;
-      std::string text = e.what();
-      if (text.rfind("error: ", 0) == 0) text.erase(0, 7);  // InputError adds it again
-      throw InputError(text + "; expected a time or range (-time 0.1:0.5) " +
-                       "within the case's times, " + all.front().name + " to " + all.back().name);
-    }
+    const std::vector<TimeFolder> times = TimeSelection::read(args).select(all);
 
     FunctionsRun run;
     if (const std::vector<std::string> patches = args.options("patch"); !patches.empty()) {
