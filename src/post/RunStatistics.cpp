@@ -72,10 +72,9 @@ void RunStatistics::printSummary(const CaseState& state, int timePrecision,
         audit.initial()[m] > 0 ? remeshVolumeChange_[m] / audit.initial()[m] : 0.0);
   for (std::size_t m = 0; m < audit.names().size(); ++m)
     if (audit.removedFraction(m) > 0)
-      std::printf(
-          "  volume removed %-10s %.3e of V0 left the domain (h^2 per particle); the "
-          "correction aims at V0 less it\n",
-          audit.names()[m].c_str(), audit.removedFraction(m));
+      std::printf("  volume removed %-10s %.3e of V0 left the domain (h^2 per particle)%s\n",
+                  audit.names()[m].c_str(), audit.removedFraction(m),
+                  volumeCorrection.active() ? "; the correction aims at V0 less it" : "");
   if (volumeCorrection.active())
     for (std::size_t m = 0; m < audit.names().size(); ++m)
       std::printf(
