@@ -143,11 +143,14 @@ TEST(HardCases, ViscosityOfAMillionPascalSeconds) {
 // (issue 12, row 14: it did, V = 0.98 V0 with 82% gone). Free surface: the top and the
 // open side, L + H: B = h (L + H) / (L H) = 0.2 (measured: 91% left, residual +1.5%).
 TEST(HardCases, WaterLeavingThroughAnOpenSide) {
+  const auto openSideTank = [](CaseRunner& tank, const char* endTime) {
+    tank.setEntry("system/blockPfemMeshDict", "spacing", "0.01");
+    tank.setEntry("system/blockPfemMeshDict", "points", "((0 0.15) (0 0) ($L 0))");
+    tank.setEntry("system/controlDict", "endTime", endTime);
+    tank.setEntry("system/controlDict", "writeInterval", "0.05");
+  };
   CaseRunner c("hydrostaticTank", "-openSide");
-  c.setEntry("system/blockPfemMeshDict", "spacing", "0.01");
-  c.setEntry("system/blockPfemMeshDict", "points", "((0 0.15) (0 0) ($L 0))");
-  c.setEntry("system/controlDict", "endTime", "0.4");
-  c.setEntry("system/controlDict", "writeInterval", "0.05");
+  openSideTank(c, "0.4");
   const HardRun r = run(c, 0.4, "open side");
   EXPECT_GT(r.removed, 0.3) << "the water did not leave";
   expectAccounted(r, 0.2);
@@ -155,10 +158,7 @@ TEST(HardCases, WaterLeavingThroughAnOpenSide) {
   // The volume that left is restart state: a run restarted at 0.2 s, after 57% had left,
   // ends as the straight run does.
   CaseRunner restarted("hydrostaticTank", "-openSideRestart");
-  restarted.setEntry("system/blockPfemMeshDict", "spacing", "0.01");
-  restarted.setEntry("system/blockPfemMeshDict", "points", "((0 0.15) (0 0) ($L 0))");
-  restarted.setEntry("system/controlDict", "endTime", "0.2");
-  restarted.setEntry("system/controlDict", "writeInterval", "0.05");
+  openSideTank(restarted, "0.2");
   ASSERT_EQ(restarted.run("blockPfemMesh").exitStatus, 0);
   ASSERT_EQ(restarted.run("pfemFoamLikeSolver").exitStatus, 0);
   restarted.setEntry("system/controlDict", "endTime", "0.4");
