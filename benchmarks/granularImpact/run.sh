@@ -88,28 +88,17 @@ for level in "${levels[@]}"; do
 done
 
 # The table, from each case's logs and postProcessing/wallForce force.dat.
-"$python" - "$work" "${levels[@]}" <<'PYTHON'
+"$python" - "$repo/tutorials/granularImpact" "$work" "${levels[@]}" <<'PYTHON'
 import os
 import re
 import sys
 
 import numpy as np
 
-work, levels = sys.argv[1], sys.argv[2:]
-window = 0.05  # [s], the running median of plotGranularImpact.py
-
-
-def running_median(t, f):
-    # As plotGranularImpact.py: each sample weighted by its step.
-    dt = np.gradient(t)
-    out = np.empty_like(f)
-    for k in range(len(t)):
-        inside = np.abs(t - t[k]) <= window / 2
-        values, weights = f[inside], dt[inside]
-        order = np.argsort(values)
-        cumulative = np.cumsum(weights[order])
-        out[k] = values[order][np.searchsorted(cumulative, 0.5 * cumulative[-1])]
-    return out
+tutorial, work, levels = sys.argv[1], sys.argv[2], sys.argv[3:]
+sys.dont_write_bytecode = True  # nothing written into the source tree
+sys.path.insert(0, tutorial)
+from forceHistory import running_median  # the peak as the tutorial takes it
 
 
 print("| spacing | particles | steps (retries) | solver wall [s] | CPU [s] | first contact [s] "
