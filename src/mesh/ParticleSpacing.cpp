@@ -21,11 +21,15 @@ SpacingReport mergeCloseParticles(CaseState& state, double minDistance) {
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (n.isWall(i) || !keep[i]) continue;
     const double reach = minDistance * n.h[i];
+    const double boundaryReach = std::min(minDistance, boundaryMergeDistance) * n.h[i];
+    const bool onSurface = n.flags[i] & NodeFlag::freeSurface;
     int partner = -1;
     double closest = reach * reach;
     grid.forEachNear(n.x[i], reach, [&](int j) {
       if (j == int(i) || !keep[j]) return;
       const double d = (n.x[j] - n.x[i]).squaredNorm();
+      const bool boundaryPair = onSurface || n.isWall(j) || (n.flags[j] & NodeFlag::freeSurface);
+      if (boundaryPair && d >= boundaryReach * boundaryReach) return;
       if (d < closest) closest = d, partner = j;
     });
     if (partner < 0) continue;

@@ -4,8 +4,9 @@
 // share degenerate (and a step fails however short it is). Before each remesh a particle
 // closer than minDistance h to another particle is merged with it (at the midpoint, with
 // the mean velocity and pressure: mass and momentum are kept to first order), and one
-// closer than minDistance h to a wall node is removed (the wall node takes its place in
-// the mesh).
+// closer than min(minDistance, boundaryMergeDistance) h to a wall node is removed (the
+// wall node takes its place in the mesh). A pair with a free-surface particle merges only
+// within that shorter reach too.
 #include <cstddef>
 
 #include "core/CaseState.hpp"
@@ -16,6 +17,16 @@ struct SpacingReport {
   std::size_t merged = 0;          // particle pairs merged into one
   std::size_t removedAtWalls = 0;  // particles removed next to a wall node
 };
+
+// The reach, as a fraction of h, beyond which the boundary is left alone whatever the merge
+// distance: a particle is removed beside a wall node, or merged with a free-surface
+// particle, only within it. The particle motion holds particles `walls { clearance }`
+// (0.15) h off the wall segments, and a larger reach removed those it held as they slid
+// past a wall node (5-10 per damBreak run at a/32 with minDistance 0.3, none with 0.1). A
+// merged pair of surface particles moves the surface onto their chord and thins it until
+// the alpha shape drops triangles: lituyaBay at 16 m without the volume correction lost
+// 28-33% of its water with surface pairs merged at 0.3 h (3.8% at 0.1 h).
+inline constexpr double boundaryMergeDistance = 0.1;
 
 SpacingReport mergeCloseParticles(CaseState& state, double minDistance);
 

@@ -18,8 +18,13 @@ struct RemeshingControls {
   double minQuality = 0.05;
   double contactDistance = 0.8;
   int maxStepsBetweenRemeshes = 20;
+  // Interior pairs merge within 0.1 h, interior edges split from 1.5 h. Fewer particles
+  // (0.2-0.3 and 1.8-2.0: 30-40% fewer nodes at damBreak a/32-a/64) would be cheaper, but
+  // every merge and split moves mass and momentum a little, and without the volume
+  // correction the count is what holds the volume (doc/theory.md, "Particle merging and
+  // insertion"; the measurements in benchmarks/scaling/README.md).
   double minParticleDistance = 0.1;
-  double maxEdgeLength = 1.5;  // 0: never add particles
+  double maxEdgeLength = 1.5;  // 0: never add particles; below 2 alpha
   bool remeshEveryStep = false;
 };
 

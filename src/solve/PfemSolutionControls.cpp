@@ -1,6 +1,7 @@
 #include "solve/PfemSolutionControls.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "geometry/Scene.hpp"
 
@@ -45,6 +46,16 @@ PfemSolutionControls PfemSolutionControls::read(const Dictionary& dict) {
       r->error("maxEdgeLength",
                "expected 0 (off) or a length (times h) above "
                "1 + 2 minParticleDistance, so that halves are not merged again");
+    // A kept triangle has a circumradius below alpha h, so no edge of it reaches 2 alpha h:
+    // a longer maxEdgeLength would never add a particle.
+    if (m.maxEdgeLength >= 2 * m.alpha) {
+      const bool given = r->found("maxEdgeLength");
+      std::ostringstream message;
+      message << "maxEdgeLength " << m.maxEdgeLength << (given ? "" : " (the default)")
+              << " below 2 alpha = " << 2 * m.alpha
+              << ": the alpha shape keeps no edge that long, so no particle would be added";
+      r->error(given ? "maxEdgeLength" : "alpha", "expected " + message.str());
+    }
   }
   if (const Dictionary* t = dict.findDict("timeStepping")) {
     t->checkKeys({"minDeltaT", "maxIncrease"});

@@ -11,14 +11,18 @@
 //       contactDistance  0.8;   // ... or when a boundary particle comes this close (times h)
 //                               // to a node it is not connected to (new contact)
 //       maxStepsBetweenRemeshes 20;
-//       minParticleDistance 0.1;  // at a remesh, merge particles closer than this (times h)
-//       maxEdgeLength    1.5;   // ... and add one in the middle of longer mesh edges (times h)
+//       minParticleDistance 0.1;  // at a remesh, merge interior particles closer than this
+//                                 // (times h; the boundary's pairs only within 0.1 h)
+//       maxEdgeLength    1.5;   // ... and add one in the middle of longer interior edges
+//                               // (times h; below 2 alpha, the longest edge alpha keeps)
 //       remeshEveryStep  no;    // the classic PFEM choice; costs a triangulation per step
 //   }
 //   timeStepping { minDeltaT 1e-7; maxIncrease 1.2; }
 //   walls { clearance 0.15; }  // a particle never ends a step closer than clearance h to a
-//                              // wall; more than minParticleDistance, or a particle the guard
-//                              // holds off a wall is removed at the next wall node it passes
+//                              // wall; more than mesh/ParticleSpacing's boundaryMergeDistance
+//                              (0.1),
+//                              // or a particle the guard holds off a wall is removed at the
+//                              // next wall node it passes
 //   domain { min (-1 -1); max (2 2); } // particles leaving it are removed (default: the
 //                                      // walls' bounding box grown by a quarter of its size,
 //                                      // at least a sixteenth of its largest size each side)

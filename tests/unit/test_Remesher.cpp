@@ -3,7 +3,9 @@
 
 #include "core/InputError.hpp"
 #include "mesh/MaterialAreas.hpp"
+#include "mesh/ParticleSpacing.hpp"
 #include "mesh/Remesher.hpp"
+#include "solve/PfemSolutionControls.hpp"
 #include "support/LatticeTank.hpp"
 
 using namespace pfem;
@@ -88,4 +90,82 @@ TEST(RemeshingControls, AlphaIsReadWithTheRangeTheSolverAndTheMesherShare) {
   EXPECT_EQ(read("alpha 0.7072;"), 0.7072);  // just above 1/sqrt(2) = 0.70711
   EXPECT_THROW(read("alpha 0.7;"), InputError);
   EXPECT_THROW(read("alpha -1;"), InputError);
+}
+
+namespace {
+// The index of the node at (x, y) in `state`, -1 if none.
+int nodeAt(const CaseState& state, double x, double y) {
+  for (std::size_t i = 0; i < state.nodes.size(); ++i)
+    if ((state.nodes.x[i] - Vector(x, y)).norm() < 1e-9) return int(i);
+  return -1;
+}
+}  // namespace
+
+// Two interior particles 0.2 h apart are merged at a merge distance of 0.3 h, and a particle 0.2 h
+// from a wall node stays: the removal beside a wall node has its own reach (0.1 h), below
+// the wall clearance, so that the particles the motion holds off a wall survive; so has a
+// pair with a free-surface particle, so that merging does not flatten the surface.
+TEST(ParticleSpacing, MergesInteriorPairsFromAThirdOfHButTheBoundaryOnlyWithinATenth) {
+  const double h = 0.1;
+  CaseState state = tank();
+  const int a = nodeAt(state, 2 * h, 2 * h), b = nodeAt(state, 3 * h, 2 * h);
+  const int nearWall = nodeAt(state, h, h);  // the wall node (0, h) is h away
+  ASSERT_GE(a, 0);
+  ASSERT_GE(b, 0);
+  ASSERT_GE(nearWall, 0);
+  state.nodes.x[b] = state.nodes.x[a] + Vector(0.2 * h, 0);
+  state.nodes.x[nearWall] = Vector(0.2 * h, h);
+  const std::size_t count = state.nodes.size();
+  const double minDistance = 0.3;
+  SpacingReport report = mergeCloseParticles(state, minDistance);
+  EXPECT_EQ(report.merged, 1u);
+  EXPECT_EQ(report.removedAtWalls, 0u);
+  EXPECT_EQ(state.nodes.size(), count - 1);
+
+  // Within 0.1 h of the wall node it goes.
+  const int moved = nodeAt(state, 0.2 * h, h);
+  ASSERT_GE(moved, 0);
+  state.nodes.x[moved] = Vector(0.05 * h, h);
+  report = mergeCloseParticles(state, minDistance);
+  EXPECT_EQ(report.merged, 0u);
+  EXPECT_EQ(report.removedAtWalls, 1u);
+  EXPECT_EQ(state.nodes.size(), count - 2);
+
+  // A pair with a free-surface particle is left alone at 0.2 h, merged within 0.1 h.
+  const int top = nodeAt(state, 2 * h, 4 * h), below = nodeAt(state, 2 * h, 3 * h);
+  ASSERT_GE(top, 0);
+  ASSERT_GE(below, 0);
+  ASSERT_TRUE(state.nodes.flags[top] & NodeFlag::freeSurface);
+  state.nodes.x[below] = state.nodes.x[top] - Vector(0, 0.2 * h);
+  report = mergeCloseParticles(state, minDistance);
+  EXPECT_EQ(report.merged, 0u);
+  const int lowered = nodeAt(state, 2 * h, 3.8 * h);
+  ASSERT_GE(lowered, 0);
+  state.nodes.x[lowered] = Vector(2 * h, 3.95 * h);
+  report = mergeCloseParticles(state, minDistance);
+  EXPECT_EQ(report.merged, 1u);
+}
+
+// The merge and split distances are read with the ranges that keep them meaningful: halves
+// of a split edge must not be merged again, and no kept triangle has an edge of 2 alpha h.
+TEST(RemeshingControls, SplitAndMergeDistancesAreCheckedAgainstEachOtherAndAlpha) {
+  const auto read = [](const std::string& text) {
+    return PfemSolutionControls::read(Dictionary::fromString(text, "pfemSolution")).remeshing;
+  };
+  const RemeshingControls defaults = read("");
+  EXPECT_EQ(defaults.minParticleDistance, 0.1);
+  EXPECT_EQ(defaults.maxEdgeLength, 1.5);
+  EXPECT_EQ(read("remeshing { minParticleDistance 0.3; maxEdgeLength 1.8; }").maxEdgeLength, 1.8);
+  EXPECT_EQ(read("remeshing { maxEdgeLength 0; }").maxEdgeLength, 0.0);  // never split
+  // 1.5 is not above 1 + 2 * 0.3: the halves would be merged again.
+  EXPECT_THROW(read("remeshing { minParticleDistance 0.3; }"), InputError);
+  try {
+    read("remeshing { alpha 0.72; }");  // the default 1.5 is past 2 alpha = 1.44
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("alpha"), std::string::npos) << what;
+    EXPECT_NE(what.find("(the default)"), std::string::npos) << what;
+  }
+  EXPECT_THROW(read("remeshing { alpha 1.0; maxEdgeLength 2.1; }"), InputError);
 }

@@ -195,10 +195,15 @@ void addFunction(const CaseRunner& c, const std::string& entry) {
 // (a = 0.05715 m wide, 2a high, h = a/16) in a tank 4a long instead of 8a, so that the surge
 // hits the right wall at t = 0.18 s, runs up it and falls back within the 0.4 s run. The
 // walls are 7a high (the tutorial's 3a is overtopped at t = 0.23 s, and water that leaves
-// the domain takes its momentum with it). `walls`: the force on all of them, each step.
+// the domain takes its momentum with it; so the domain box reaches 1 m, where the default,
+// the walls' box grown by a quarter, ends at 0.5 m, which a drop of the run-up passed).
+// `walls`: the force on all of them, each step.
 void nearWallDamBreak(CaseRunner& c) {
   c.setEntry("system/blockPfemMeshDict", "tankLength", "0.2286");
   c.setEntry("system/blockPfemMeshDict", "tankTop", "0.4");
+  const std::filesystem::path solution = c.dir() / "system/pfemSolution";
+  CaseRunner::write(solution,
+                    CaseRunner::read(solution) + "\ndomain { min (-0.1 -0.1); max (0.33 1.0); }\n");
   c.setEntry("system/controlDict", "endTime", "0.4");
   addFunction(c, "walls { type impactForce; patches (tank); }");
   ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
