@@ -57,7 +57,9 @@ struct PfemStepSolver::Impl {
   fem::SystemAssembler assembler;
   bool needsAnalysis = true;
   std::vector<double> elementDensity, elementViscosity;
-  std::vector<Tensor> elementPrestress;  // per element; empty without an elastic phase
+  // Per element: the laws' prestress (an elastic phase) less the viscous stress of the volume
+  // correction's dilation (materialStrainRate); empty in a scene of constant viscosities.
+  std::vector<Tensor> elementPrestress;
   // Per element, for the viscosity's tangent in M (fem::addViscousTangent); empty when
   // every law is linear.
   std::vector<double> elementTangentSlope;
@@ -148,7 +150,8 @@ struct PfemStepSolver::Impl {
   void computeElementProperties(const Nodes& nodes, const std::vector<Triangle>& triangles) {
     elementDensity.resize(triangles.size());
     elementViscosity.resize(triangles.size());
-    elementPrestress.assign(laws.anyHistory() ? triangles.size() : 0, Tensor::Zero());
+    elementPrestress.assign(laws.anyNonlinear() || laws.anyHistory() ? triangles.size() : 0,
+                            Tensor::Zero());
     elementTangentSlope.assign(laws.anyNonlinear() ? triangles.size() : 0, 0.0);
     elementStrainRate.assign(laws.anyNonlinear() ? triangles.size() : 0, Tensor::Zero());
     elementStabilizationViscosity.assign(laws.anyNonlinear() ? triangles.size() : 0, 0.0);
@@ -216,6 +219,20 @@ struct PfemStepSolver::Impl {
     return true;
   }
 
+  // The strain rate the laws see: the element's D less the dilation s_e the volume correction
+  // asks for, D - (s_e/dim) I. The dilation is no deformation of the material (it undoes the
+  // discretization's volume error), so it must neither shear the law nor stress it: the
+  // viscous stress 2 eta (s_e/dim) I that the assembled 2 eta D would give it is taken back
+  // through the prestress (updateElementStress). Where eta depends on the state it has to
+  // be: a plug of the regularized Mohr-Coulomb law (eta = mu + n p tan(phi)) had to pay
+  // p = eta s_e to dilate, which has no solution once n tan(phi) s_e >= 1, and s_e ~ 1/dt_Co
+  // grows after failures (doc/theory.md, "Volume audit and correction"). A constant viscosity
+  // has no such feedback (eta s_e is 1e-5 Pa for water) and keeps its assembly as it was.
+  Tensor materialStrainRate(std::size_t e, const Tensor& strainRate) const {
+    if (elementDilation.empty() || elementDilation[e] == 0.0) return strainRate;
+    return strainRate - (elementDilation[e] / dim) * Tensor::Identity();
+  }
+
   // eta_e and the prestress of every element at the iterate y, from each particle's law at
   // the element's (D, w, p) and the particle's history at the start of the step: the
   // viscosity update of the fixed-point map, in the same map as the geometry.
@@ -228,16 +245,22 @@ struct PfemStepSolver::Impl {
       Tensor strainRate;
       double spin, pressure, area;
       if (!elementState(triangles[e], y, strainRate, spin, pressure, area)) continue;
+      const Tensor lawStrainRate = materialStrainRate(e, strainRate);
       const int count = elementParticles(nodes, triangles[e], particle, law);
       for (int k = 0; k < count; ++k) {
         const ConstitutiveLaw& l = laws[law[k]];
-        response[k] = l.evaluate(strainRate, spin, pressure, dt, historyOf(nodes, particle[k], l),
-                                 {scratch.data(), std::size_t(l.historySize())});
+        response[k] =
+            l.evaluate(lawStrainRate, spin, pressure, dt, historyOf(nodes, particle[k], l),
+                       {scratch.data(), std::size_t(l.historySize())});
       }
       const StressResponse stress =
           elementStress({law.data(), std::size_t(count)}, {response.data(), std::size_t(count)});
       elementViscosity[e] = stress.viscosity;
-      if (!elementPrestress.empty()) elementPrestress[e] = stress.prestress;
+      elementPrestress[e] = stress.prestress;
+      if (lawStrainRate != strainRate)
+        elementPrestress[e] -= (2.0 * stress.viscosity) * (strainRate - lawStrainRate);
+      // The tangent's D stays the element's own: its right-hand side A slope (D:D) b then
+      // cancels its matrix term at the iterate exactly, so the map keeps its fixed point.
       elementStrainRate[e] = strainRate;
       // The slope 4 eta'/s of the tangent, with eta + s eta', the tangent in D's own direction,
       // kept at least minTangentFraction of eta: the full tangent (mu + n tau_y exp(-n s),
@@ -245,7 +268,7 @@ struct PfemStepSolver::Impl {
       // at h/10 (Anderson depth 3), 1 (Picard), 0.3, 0.1 and 0.03 took 14.2, 9.0, 14.0 and
       // 19.4 iterations per step. None where s is below 1e-12 |eta'|/eta (about 1e-12/n): the
       // term, of size s eta', is then negligible beside eta and 4 eta'/s would risk 0 * inf.
-      const double rate = shearRate(strainRate);
+      const double rate = shearRate(lawStrainRate);
       elementTangentSlope[e] = 0.0;
       if (withTangent && rate > 0 &&
           rate * stress.viscosity > 1e-12 * std::abs(stress.viscositySlope)) {
@@ -266,15 +289,17 @@ struct PfemStepSolver::Impl {
     std::vector<double> weight(nodes.size(), 0.0);
     std::array<int, 3> particle, law;
     std::array<double, 3> updated;
-    for (const Triangle& t : triangles) {
+    for (std::size_t e = 0; e < triangles.size(); ++e) {
+      const Triangle& t = triangles[e];
       Tensor strainRate;
       double spin, pressure, area;
       if (!elementState(t, y, strainRate, spin, pressure, area)) continue;
+      const Tensor lawStrainRate = materialStrainRate(e, strainRate);
       const int count = elementParticles(nodes, t, particle, law);
       for (int k = 0; k < count; ++k) {
         const ConstitutiveLaw& l = laws[law[k]];
         if (l.historySize() == 0) continue;
-        l.evaluate(strainRate, spin, pressure, dt, historyOf(nodes, particle[k], l), updated);
+        l.evaluate(lawStrainRate, spin, pressure, dt, historyOf(nodes, particle[k], l), updated);
         for (int c = 0; c < 3; ++c) sum[particle[k]][c] += area * updated[c];
         weight[particle[k]] += area;
       }

@@ -14,7 +14,9 @@
 // (doc/theory.md, "Volume audit and correction"). Both errors are small per step but add
 // up over a run (the summary's "asked for" line says by how much). The correction is a feedback on
 // the measured volume, like Baumgarte's constraint stabilization: it does not touch the momentum
-// equation, and where the volume is right it is zero (water at rest, or a flow that keeps its
+// equation (a law whose viscosity depends on the state sees the strain rate less s_m, and
+// s_m costs it no viscous stress: PfemStepSolver's materialStrainRate), and where the volume is
+// right it is zero (water at rest, or a flow that keeps its
 // volume). The velocity it adds is about |V0 - V|/V L / T, L the size of the body. It is reported:
 // the run's summary gives the total volume it asked for, so the raw PFEM drift stays visible (and
 // `active no` switches it off).

@@ -408,6 +408,56 @@ TEST(PfemStepSolver, WaterOverALandslideAtRestKeepsTheStratifiedHydrostaticPress
   EXPECT_LT(fastest, 1e-6);
 }
 
+// The wedged-slide failure of lituyaBay (volume correction on) and granularImpact (noSlip
+// bed): the volume correction asks a material at rest for a dilation rate s, and where the
+// viscous stress was 2 eta D with the dilation in D, a plug of the regularized Mohr-Coulomb
+// law (eta = mu + n p tan(phi)) needed the pressure p = eta s to dilate: p grew with itself
+// and had no solution once n tan(phi) s >= 1, and since s ~ 1/dt_Co after failures every
+// halved step failed worse. Here: dry sand (granularImpact's law, n tan(phi) = 7) at rest
+// in the corner of a lattice tank (bed and left wall, noSlip), asked for s = 1/s (gain 7).
+// Before the fix the steps' highest pressure grew 10-100 times per step (5.6e3, 5.3e5,
+// 1.2e7, 1.5e8 Pa, hydrostatic 1.35e3); with it, 3.4e3, 1.6e4, 2.2e4, 1.9e4 Pa: bounded. What
+// remains is in the corner elements of two wall nodes, whose continuity rows the particle
+// cannot meet (balanced by the PSPG term), and the yield stress where the walls make the
+// dilation shear the sand.
+TEST(PfemStepSolver, ADilationAskedOfAMohrCoulombPlugInACornerCostsNoViscousPressure) {
+  LatticeTankOptions o;
+  o.columns = 6;
+  o.rows = 5;
+  o.spacing = 0.02;
+  o.tankColumns = 12;
+  o.wallRows = 7;
+  CaseState state = makeLatticeTank(o);
+  state.nodes.materialNames = {"sand"};
+  TransportProperties transport;
+  BinghamMohrCoulomb::Parameters sand;
+  sand.density = 1379;
+  sand.viscosity = 1;
+  sand.frictionAngleDegrees = 35;
+  sand.cohesion = 0;
+  sand.regularization = 10;
+  transport.materials.push_back(
+      {"sand", std::make_shared<BinghamMohrCoulomb>("sand", sand), std::nullopt});
+  StepSettings settings;
+  settings.maxIterations = 80;
+  PfemStepSolver solver(settings, transport);
+  const double s = 1.0, dt = 2e-3;
+  solver.setDilationRates({s});
+  const double hydrostatic = 1379 * g * o.rows * o.spacing;
+  double highest = 0;
+  for (int step = 0; step < 4; ++step) {
+    const StepReport r = solver.solve(state.nodes, state.triangles, dt, Vector(0, -g), step == 0);
+    ASSERT_TRUE(r.converged) << "step " << step << ": " << r.failure;
+    double stepHighest = 0;
+    for (double p : state.nodes.p) stepHighest = std::max(stepHighest, std::abs(p));
+    std::printf("step %d: %d iterations, highest |p| %.4g Pa\n", step, r.iterations, stepHighest);
+    highest = std::max(highest, stepHighest);
+    move(state.nodes, dt);
+  }
+  std::printf("highest |p| %.4g Pa, hydrostatic at the bed %.4g Pa\n", highest, hydrostatic);
+  EXPECT_LT(highest, 30 * hydrostatic);
+}
+
 // With a state-dependent viscosity M is factorized at every iteration unless pfemSolution
 // asks otherwise; `refactorize whenSlow` reuses it within a step (a chord iteration) and
 // reaches the same fixed point: both stop within the tolerance on the scaled update, 1e-6
