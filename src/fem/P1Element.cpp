@@ -209,6 +209,11 @@ void addPrestress(const ElementGeometry& g, const Tensor& prestress, ElementVect
 
 void addViscousTangent(const ElementGeometry& g, const Tensor& strainRate, double slope,
                        ElementMatrix& K, ElementVector& f) {
+  addViscousTangent(g, strainRate, slope, strainRate.squaredNorm(), K, f);
+}
+
+void addViscousTangent(const ElementGeometry& g, const Tensor& strainRate, double slope,
+                       double projection, ElementMatrix& K, ElementVector& f) {
   ElementVector b = ElementVector::Zero();  // b(ai) = D : D(N_a e_i) = (D ∇N_a)_i
   for (int a = 0; a < nodesPerElement; ++a) {
     const Vector d = strainRate * g.gradients[a];
@@ -216,7 +221,7 @@ void addViscousTangent(const ElementGeometry& g, const Tensor& strainRate, doubl
   }
   const double weight = g.measure * slope;
   K.noalias() += (weight * b) * b.transpose();
-  f += (weight * strainRate.squaredNorm()) * b;
+  f += (weight * projection) * b;
 }
 
 }  // namespace pfem::fem

@@ -134,5 +134,10 @@ void addPrestress(const ElementGeometry& g, const Tensor& prestress, ElementVect
 // regularized Bingham law, positive), eta across it; so M stays positive definite.
 void addViscousTangent(const ElementGeometry& g, const Tensor& strainRate, double slope,
                        ElementMatrix& K, ElementVector& f);
+// The same with the right-hand side A slope projection b: projection = D_t : D(y) when the
+// tangent's direction D_t is not the iterate's own strain rate (the law's strain rate, the
+// element's less the volume correction's dilation), so that T y still cancels.
+void addViscousTangent(const ElementGeometry& g, const Tensor& strainRate, double slope,
+                       double projection, ElementMatrix& K, ElementVector& f);
 
 }  // namespace pfem::fem

@@ -194,7 +194,9 @@ bool SystemAssembler::onePerElement(std::span<const double> elementDensity,
          (parameters.elementDilation.empty() || parameters.elementDilation.size() == n) &&
          (parameters.elementPrestress.empty() || parameters.elementPrestress.size() == n) &&
          parameters.elementTangentSlope.size() == parameters.elementStrainRate.size() &&
-         (parameters.elementTangentSlope.empty() || parameters.elementTangentSlope.size() == n);
+         (parameters.elementTangentSlope.empty() || parameters.elementTangentSlope.size() == n) &&
+         (parameters.elementTangentProjection.empty() ||
+          parameters.elementTangentProjection.size() == parameters.elementTangentSlope.size());
 }
 
 namespace {
@@ -262,7 +264,11 @@ long SystemAssembler::assemble(const std::vector<Vector>& positions,
         addPrestress(geometry, parameters.elementPrestress[e], f);
       if (!parameters.elementTangentSlope.empty() && parameters.elementTangentSlope[e] != 0.0)
         addViscousTangent(geometry, parameters.elementStrainRate[e],
-                          parameters.elementTangentSlope[e], K, f);
+                          parameters.elementTangentSlope[e],
+                          parameters.elementTangentProjection.empty()
+                              ? parameters.elementStrainRate[e].squaredNorm()
+                              : parameters.elementTangentProjection[e],
+                          K, f);
       if constexpr (withFrames)
         if (frame != frames_.end() && frame->element == e) toNodeFrames((frame++)->normal, K, f);
 

@@ -42,6 +42,9 @@ struct AssemblyParameters {
   // and strain rate at the iterate; empty: none (a constant viscosity). assemble() only.
   std::span<const double> elementTangentSlope = {};
   std::span<const Tensor> elementStrainRate = {};
+  // Per element, D_t : D(y) of the tangent's direction D_t = elementStrainRate and the
+  // iterate's strain rate, where they differ (addViscousTangent); empty: D_t : D_t.
+  std::span<const double> elementTangentProjection = {};
   // The viscosity that the PSPG parameter tau of each element takes (empty: the element's
   // viscosity). A state-dependent viscosity gives it from the start of the step, so that
   // the stabilization does not change from one iterate to the next.

@@ -64,6 +64,7 @@ struct PfemStepSolver::Impl {
   // every law is linear.
   std::vector<double> elementTangentSlope;
   std::vector<Tensor> elementStrainRate;
+  std::vector<double> elementTangentProjection;        // D_law : D at the iterate (the tangent's f)
   std::vector<double> elementStabilizationViscosity;   // eta_e at the step's first iterate
   std::vector<double> dilationRates, elementDilation;  // per material; per element (or empty)
   std::vector<int> lawOfMaterial;                      // Nodes::material index -> law index
@@ -154,6 +155,7 @@ struct PfemStepSolver::Impl {
                             Tensor::Zero());
     elementTangentSlope.assign(laws.anyNonlinear() ? triangles.size() : 0, 0.0);
     elementStrainRate.assign(laws.anyNonlinear() ? triangles.size() : 0, Tensor::Zero());
+    elementTangentProjection.assign(laws.anyNonlinear() ? triangles.size() : 0, 0.0);
     elementStabilizationViscosity.assign(laws.anyNonlinear() ? triangles.size() : 0, 0.0);
     std::array<int, 3> particle, law;
     std::array<StressResponse, 3> response;
@@ -259,9 +261,20 @@ struct PfemStepSolver::Impl {
       elementPrestress[e] = stress.prestress;
       if (lawStrainRate != strainRate)
         elementPrestress[e] -= (2.0 * stress.viscosity) * (strainRate - lawStrainRate);
-      // The tangent's D stays the element's own: its right-hand side A slope (D:D) b then
-      // cancels its matrix term at the iterate exactly, so the map keeps its fixed point.
-      elementStrainRate[e] = strainRate;
+      // The tangent is the law's own, at the strain rate it was evaluated at: the viscous
+      // stress is 2 eta(|D'|) D' with D' = D - (s_e/dim) I and s_e fixed in the step, so
+      // d tau = 2 eta dD + (4 eta'/|D'|)(D':dD) D', the rank-one term along D' (the dilation's
+      // part of the stress, 2 eta (s_e/dim) I through the prestress, has its tangent in it).
+      // Its right-hand side A slope (D':D) b then cancels its matrix term at the iterate
+      // exactly, so the map keeps its fixed point. The slope of D' on the element's full D
+      // (first tried) made M inconsistent where it matters most: in a plug |D'| -> 0 while D
+      // keeps the dilation's (s_e/2) I, so the term A (4 eta'/|D'|) (s_e/2)^2 grad N grad N^T
+      // grew without bound, negative; binghamFilm (h/20) took 28.6 iterations per step and 657
+      // factorizations instead of 12.2 and 179 with the law's own tangent (main: 12.8, 192).
+      elementStrainRate[e] = lawStrainRate;
+      elementTangentProjection[e] = lawStrainRate == strainRate
+                                        ? strainRate.squaredNorm()
+                                        : lawStrainRate.cwiseProduct(strainRate).sum();
       // The slope 4 eta'/s of the tangent, with eta + s eta', the tangent in D's own direction,
       // kept at least minTangentFraction of eta: the full tangent (mu + n tau_y exp(-n s),
       // down to mu) makes the iterations overshoot from plug to flow and back. On binghamFilm
@@ -603,6 +616,7 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
                                            m.elementPrestress,
                                            m.elementTangentSlope,
                                            m.elementStrainRate,
+                                           m.elementTangentProjection,
                                            m.elementStabilizationViscosity};
   const FixedPointIteration::Map map = [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) {
     return m.evaluate(nodes, dt, parameters, y, g);

@@ -416,10 +416,11 @@ TEST(PfemStepSolver, WaterOverALandslideAtRestKeepsTheStratifiedHydrostaticPress
 // halved step failed worse. Here: dry sand (granularImpact's law, n tan(phi) = 7) at rest
 // in the corner of a lattice tank (bed and left wall, noSlip), asked for s = 1/s (gain 7).
 // Before the fix the steps' highest pressure grew 10-100 times per step (5.6e3, 5.3e5,
-// 1.2e7, 1.5e8 Pa, hydrostatic 1.35e3); with it, 3.4e3, 1.6e4, 2.2e4, 1.9e4 Pa: bounded. What
-// remains is in the corner elements of two wall nodes, whose continuity rows the particle
-// cannot meet (balanced by the PSPG term), and the yield stress where the walls make the
-// dilation shear the sand.
+// 1.2e7, 1.5e8 Pa, hydrostatic 1.35e3); with it, 3.4e3, 2.1e4, 2.6e4, 1.6e4 Pa: bounded (in
+// 12, 15, 18, 16 iterations; 1.6e4-2.2e4 Pa when the tangent was put along the element's full
+// D instead of the law's D - s/2 I). What remains is in the corner elements of two wall nodes,
+// whose continuity rows the particle cannot meet (balanced by the PSPG term), and the yield stress
+// where the walls make the dilation shear the sand.
 TEST(PfemStepSolver, ADilationAskedOfAMohrCoulombPlugInACornerCostsNoViscousPressure) {
   LatticeTankOptions o;
   o.columns = 6;
