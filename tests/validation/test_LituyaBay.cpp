@@ -112,12 +112,13 @@ TEST(LituyaBay, TheSlideEntersAtItsSpeedAndItsWaveCrossesTheBay) {
   // The wall guard keeps particles 0.15 h = 4.8 m off the walls: none may be behind one.
   EXPECT_GT(deepest, 0);
   EXPECT_TRUE(finite);
-  // The case runs without the volume correction (its pfemSolution says why), so these are
-  // PFEM's own drifts: water loses what leaves the domain as spray and gains where the
-  // alpha shape bridges the cavity (-10% at most here, -8% in the tutorial at 16 m); the
-  // slide gains from particles inserted along its interface with the water, which take the
-  // slide's material (+15% here, +16% at 16 m). The bounds, half as much again, catch a
-  // body that loses its particles or a mesh that swallows the bay, not percents.
-  EXPECT_LT(waterDrift, 0.15);
-  EXPECT_LT(slideDrift, 0.25);
+  // The case runs with the volume correction, so these are what it leaves: water loses what
+  // leaves the domain as spray (which the correction does not replace) and what the alpha
+  // shape's bridging of the cavity adds or takes faster than the correction's relaxation
+  // (3.3% here, 2.75% in the tutorial at 16 m); the slide keeps its volume (2.7% here,
+  // 0.48% at 16 m; without the correction +15% here and +16% at 16 m, from the particles
+  // inserted along its interface). The bounds catch a correction that does not act, a body
+  // that loses its particles or a mesh that swallows the bay, not percents.
+  EXPECT_LT(waterDrift, 0.06);
+  EXPECT_LT(slideDrift, 0.06);
 }
