@@ -62,6 +62,19 @@ target_include_directories(SuiteSparse::SuiteSparse INTERFACE ${SUITESPARSE_INCL
 target_link_libraries(SuiteSparse::SuiteSparse INTERFACE
   ${UMFPACK_LIB} ${KLU_LIB} ${BTF_LIB} ${CHOLMOD_LIB} ${AMD_LIB} ${COLAMD_LIB} ${SUITESPARSECONFIG_LIB})
 
+# Sequential MUMPS 5.5 (libmumps-seq-dev: no MPI at run time; libmpiseq_seq stands in for it)
+# ships no CMake config and no .pc file either. The seq libraries, not libdmumps (the MPI
+# build of libmumps-dev, which shares the headers).
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
+find_library(DMUMPS_SEQ_LIB dmumps_seq REQUIRED)
+find_library(MUMPS_COMMON_SEQ_LIB mumps_common_seq REQUIRED)
+find_library(PORD_SEQ_LIB pord_seq REQUIRED)
+find_library(MPISEQ_SEQ_LIB mpiseq_seq REQUIRED)
+add_library(MUMPS::dmumps_seq INTERFACE IMPORTED)
+target_include_directories(MUMPS::dmumps_seq INTERFACE ${MUMPS_INCLUDE_DIR})
+target_link_libraries(MUMPS::dmumps_seq INTERFACE
+  ${DMUMPS_SEQ_LIB} ${MUMPS_COMMON_SEQ_LIB} ${PORD_SEQ_LIB} ${MPISEQ_SEQ_LIB})
+
 add_subdirectory(src)
 add_subdirectory(applications)
 option(PFEM_BUILD_BENCHMARKS "Build the benchmark helpers" ON)

@@ -27,5 +27,6 @@ pfem_area(geometry)
 pfem_area(mesh PRIVATE_LIBS CGAL::CGAL)
 pfem_area(materials)
 pfem_area(fem)
-pfem_area(solve PRIVATE_LIBS SUNDIALS::kinsol SUNDIALS::nvecserial SuiteSparse::SuiteSparse)
+pfem_area(solve PRIVATE_LIBS SUNDIALS::kinsol SUNDIALS::nvecserial SuiteSparse::SuiteSparse
+          MUMPS::dmumps_seq)
 pfem_area(post)

@@ -1,6 +1,8 @@
 #include "solve/LinearSolver.hpp"
 
 #include <amd.h>
+#include <cholmod.h>
+#include <dmumps_c.h>
 #include <klu.h>
 #include <umfpack.h>
 
@@ -23,11 +25,12 @@ namespace pfem {
 
 namespace {
 
-constexpr std::array<std::pair<LinearSolverType, std::string_view>, 4> solverNames{{
+constexpr std::array<std::pair<LinearSolverType, std::string_view>, 5> solverNames{{
     {LinearSolverType::sparseLU, "sparseLU"},
     {LinearSolverType::umfpack, "umfpack"},
     {LinearSolverType::klu, "klu"},
     {LinearSolverType::ldlt, "ldlt"},
+    {LinearSolverType::mumps, "mumps"},
 }};
 
 using SparseMatrix = LinearSolver::SparseMatrix;
@@ -350,6 +353,214 @@ class LdltSolver final : public LinearSolver {
   long fallbacks_ = 0;
 };
 
+// METIS nested dissection of a symmetric pattern through CHOLMOD (Debian's sequential MUMPS
+// is built without METIS, CHOLMOD with it), as MUMPS's PERM_IN: position (1-based) of each
+// unknown in the pivot order.
+std::vector<MUMPS_INT> metisPivotPositions(const SparseMatrix& matrix) {
+  const int n = static_cast<int>(matrix.rows());
+  cholmod_common common;
+  cholmod_start(&common);
+  common.print = 0;
+  cholmod_sparse pattern{};
+  pattern.nrow = pattern.ncol = n;
+  pattern.nzmax = matrix.nonZeros();
+  pattern.p = const_cast<int*>(matrix.outerIndexPtr());
+  pattern.i = const_cast<int*>(matrix.innerIndexPtr());
+  pattern.stype = 1;  // the upper triangle is read: the pattern is symmetric
+  pattern.itype = CHOLMOD_INT;
+  pattern.xtype = CHOLMOD_PATTERN;
+  pattern.dtype = CHOLMOD_DOUBLE;
+  pattern.sorted = 1;
+  pattern.packed = 1;
+  std::vector<int> order(n);  // order[k]: the unknown eliminated k-th
+  const int ok = cholmod_metis(&pattern, nullptr, 0, 1, order.data(), &common);
+  cholmod_finish(&common);
+  if (!ok) throw std::runtime_error("LinearSolver: METIS ordering (CHOLMOD) failed");
+  std::vector<MUMPS_INT> position(n);
+  for (int k = 0; k < n; ++k) position[order[k]] = k + 1;
+  return position;
+}
+
+// Sequential MUMPS (Amestoy et al., SIAM J. Matrix Anal. Appl. 23, 2001) on the symmetric
+// quasi-definite step system: a multifrontal LDL^T whose dense frontal matrices go through
+// BLAS 3, where Eigen's simplicial LDL^T works column by column at memory speed (60-81% of a
+// step at 1e4-1e5 unknowns, benchmarks/scaling/README.md). SYM = 2 (general symmetric); with
+// CNTL(1) = 0 it does not pivot, which a quasi-definite matrix allows in any symmetric
+// ordering (LdltSolver). Such a matrix has as many negative pivots as negative diagonal
+// entries (its inertia is that of its two blocks, Sylvester), and MUMPS counts them
+// (INFOG(12)): a count that differs, a zero diagonal entry or a failed factorization hands the
+// matrix to KLU, which pivots, as LdltSolver does. Analysis (ordering, symbolic
+// factorization) once per pattern, numeric factorization per call. Only the upper triangle
+// is passed: SYM = 2 sums the entries it is given, so both triangles would count twice.
+class MumpsSolver final : public LinearSolver {
+ public:
+  explicit MumpsSolver(const MumpsOptions& options)
+      : options_(options), mumps_(std::make_unique<DMUMPS_STRUC_C>()) {
+    *mumps_ = {};
+    mumps_->sym = 2;
+    mumps_->par = 1;                 // the host works (there is only the host)
+    mumps_->comm_fortran = -987654;  // MUMPS's USE_COMM_WORLD, a stub in libmpiseq
+    run(-1);
+    if (mumps_->infog[0] < 0)
+      throw std::runtime_error("MUMPS initialization failed, INFOG(1) = " +
+                               std::to_string(mumps_->infog[0]));
+    initialized_ = true;
+    // Silent: no error, warning, diagnostic or statistics output (MUMPS writes to Fortran
+    // unit 6, the process's stdout, which the solver's log is).
+    icntl(1) = -1;
+    icntl(2) = -1;
+    icntl(3) = -1;
+    icntl(4) = 0;
+    // The ordering depends on the pattern only, so that one analysis serves every
+    // factorization of a mesh: no permutation to a zero-free diagonal from the values
+    // (ICNTL(6)), no compressed 2x2 ordering (ICNTL(12)).
+    icntl(6) = 0;
+    icntl(12) = 1;
+    using Ordering = MumpsOptions::Ordering;
+    switch (options_.ordering) {
+      case Ordering::amd:
+        icntl(7) = 0;
+        break;
+      case Ordering::amf:
+        icntl(7) = 2;
+        break;
+      case Ordering::scotch:
+        icntl(7) = 3;
+        break;
+      case Ordering::pord:
+        icntl(7) = 4;
+        break;
+      case Ordering::qamd:
+        icntl(7) = 6;
+        break;
+      case Ordering::metis:
+        icntl(7) = 1;
+        break;  // PERM_IN
+    }
+    icntl(8) = options_.scaling ? 77 : 0;
+    cntl(1) = options_.pivotThreshold;
+  }
+  ~MumpsSolver() override {
+    if (initialized_) run(-2);
+  }
+
+  void analyzePattern(const SparseMatrix& matrix) override {
+    requireCompressedSquare(matrix);
+    const int n = static_cast<int>(matrix.rows());
+    const int* Ap = matrix.outerIndexPtr();
+    const int* Ai = matrix.innerIndexPtr();
+    rows_.clear();
+    columns_.clear();
+    upperEntries_.clear();
+    diagonalEntries_.assign(n, -1);
+    for (int c = 0; c < n; ++c)
+      for (int q = Ap[c]; q < Ap[c + 1]; ++q) {
+        if (Ai[q] > c) continue;
+        if (Ai[q] == c) diagonalEntries_[c] = q;
+        rows_.push_back(Ai[q] + 1);  // MUMPS counts from 1
+        columns_.push_back(c + 1);
+        upperEntries_.push_back(q);
+      }
+    values_.resize(upperEntries_.size());
+    mumps_->n = n;
+    mumps_->nnz = static_cast<MUMPS_INT8>(rows_.size());
+    mumps_->irn = rows_.data();
+    mumps_->jcn = columns_.data();
+    mumps_->a = values_.data();
+    if (options_.ordering == MumpsOptions::Ordering::metis) {
+      pivotPositions_ = n > 0 ? metisPivotPositions(matrix) : std::vector<MUMPS_INT>{};
+      mumps_->perm_in = pivotPositions_.data();
+    }
+    run(1);
+    if (mumps_->infog[0] < 0)
+      throw std::runtime_error(
+          "MUMPS analysis failed, INFOG(1) = " + std::to_string(mumps_->infog[0]) +
+          ", INFOG(2) = " + std::to_string(mumps_->infog[1]));
+    fallbackAnalysed_ = false;
+  }
+  bool factorize(const SparseMatrix& matrix) override {
+    const double* from = matrix.valuePtr();
+    for (std::size_t k = 0; k < upperEntries_.size(); ++k) values_[k] = from[upperEntries_[k]];
+    // The inertia a quasi-definite matrix must have; a zero or missing diagonal entry means
+    // it is not one.
+    long negativeDiagonal = 0;
+    bool quasiDefiniteDiagonal = true;
+    for (const int q : diagonalEntries_) {
+      const double d = q >= 0 ? from[q] : 0.0;
+      negativeDiagonal += d < 0;
+      quasiDefiniteDiagonal = quasiDefiniteDiagonal && d != 0;
+    }
+    if (quasiDefiniteDiagonal && factorizeWithMumps() &&
+        (options_.pivotThreshold > 0 || mumps_->infog[11] == negativeDiagonal)) {
+      usingFallback_ = false;
+      return true;
+    }
+    if (!fallback_) fallback_ = std::make_unique<KluSolver>();
+    if (!fallbackAnalysed_) {
+      fallback_->analyzePattern(matrix);
+      fallbackAnalysed_ = true;
+    }
+    ++fallbacks_;
+    usingFallback_ = fallback_->factorize(matrix);
+    if (!usingFallback_) failure_ = fallback_->failure();
+    return usingFallback_;
+  }
+  void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
+    if (usingFallback_) {
+      fallback_->solve(b, x);
+      return;
+    }
+    if (x.data() != b.data()) x = b;  // MUMPS overwrites the right-hand side with x
+    mumps_->nrhs = 1;
+    mumps_->lrhs = mumps_->n;
+    mumps_->rhs = x.data();
+    run(3);
+    if (mumps_->infog[0] < 0)
+      throw std::runtime_error("MUMPS solve failed, INFOG(1) = " +
+                               std::to_string(mumps_->infog[0]));
+  }
+  LinearSolverType type() const override { return LinearSolverType::mumps; }
+  long fallbacks() const override { return fallbacks_; }
+
+ private:
+  // JOB = 2; a workspace that the analysis estimated too small (delayed pivots, with
+  // threshold pivoting) is enlarged and the factorization repeated.
+  bool factorizeWithMumps() {
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      run(2);
+      const int status = mumps_->infog[0];
+      if (status >= 0) return true;
+      if (status == -8 || status == -9 || status == -14 || status == -15 || status == -17 ||
+          status == -20) {
+        icntl(14) = 2 * icntl(14) + 20;  // percent of the estimated workspace
+        continue;
+      }
+      break;
+    }
+    failure_ = mumps_->infog[0] == -10
+                   ? "MUMPS: singular matrix"
+                   : "MUMPS factorization failed, INFOG(1) = " + std::to_string(mumps_->infog[0]);
+    return false;
+  }
+  void run(int job) {
+    mumps_->job = job;
+    dmumps_c(mumps_.get());
+  }
+  // MUMPS's ICNTL(k) and CNTL(k) are numbered from 1.
+  MUMPS_INT& icntl(int k) { return mumps_->icntl[k - 1]; }
+  double& cntl(int k) { return mumps_->cntl[k - 1]; }
+
+  MumpsOptions options_;
+  std::unique_ptr<DMUMPS_STRUC_C> mumps_;  // MUMPS keeps pointers to its own fields
+  bool initialized_ = false;
+  std::vector<MUMPS_INT> rows_, columns_, pivotPositions_;
+  std::vector<int> upperEntries_, diagonalEntries_;
+  std::vector<double> values_;
+  std::unique_ptr<KluSolver> fallback_;
+  bool fallbackAnalysed_ = false, usingFallback_ = false;
+  long fallbacks_ = 0;
+};
+
 // The process's totals behind linearSolverTimes(). The step solver calls its linear solver
 // from one thread; the sums are atomic only so that a solver used elsewhere (a second run in
 // one process, a test) cannot make them torn.
@@ -403,6 +614,8 @@ std::unique_ptr<LinearSolver> makeUntimedLinearSolver(LinearSolverType type) {
       return std::make_unique<KluSolver>();
     case LinearSolverType::ldlt:
       return std::make_unique<LdltSolver>();
+    case LinearSolverType::mumps:
+      return std::make_unique<MumpsSolver>(MumpsOptions{});
   }
   throw std::logic_error("makeLinearSolver: unknown type");
 }
@@ -436,6 +649,11 @@ std::vector<std::string> linearSolverNames() {
 std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type) {
   keepFreedMemoryForReuse();
   return std::make_unique<TimedSolver>(makeUntimedLinearSolver(type));
+}
+
+std::unique_ptr<LinearSolver> makeMumpsSolver(const MumpsOptions& options) {
+  keepFreedMemoryForReuse();
+  return std::make_unique<TimedSolver>(std::make_unique<MumpsSolver>(options));
 }
 
 }  // namespace pfem

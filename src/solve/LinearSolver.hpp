@@ -21,6 +21,8 @@ enum class LinearSolverType {
              // klu_refactor (same pivots) while the pivots stay good
   ldlt,      // Eigen SimplicialLDLT (AMD) for the symmetric quasi-definite system of
              // includeInertia no; KLU for a matrix whose pivots need pivoting
+  mumps,     // sequential MUMPS: multifrontal LDL^T (dense fronts on BLAS) without pivoting
+             // for the same symmetric quasi-definite system; KLU when the inertia is wrong
 };
 
 std::string_view linearSolverName(LinearSolverType type);
@@ -53,6 +55,21 @@ class LinearSolver {
 // else: the numbers it computes are the same), so that a run's summary can split "linear
 // solve" into analysis, factorization and solves without the step solver reporting them.
 std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type);
+
+// MUMPS's controls, for the benchmark of its orderings, pivoting and scaling
+// (benchmarks/linearSolvers); makeLinearSolver(LinearSolverType::mumps) uses the defaults.
+struct MumpsOptions {
+  // ICNTL(7). Debian's sequential MUMPS has no METIS built in: `metis` computes METIS's
+  // nested dissection through CHOLMOD and hands it to MUMPS as a user ordering.
+  enum class Ordering { amd, amf, scotch, pord, qamd, metis };
+  Ordering ordering = Ordering::amf;
+  // CNTL(1): 0 is no numerical pivoting (a quasi-definite matrix needs none; a wrong
+  // inertia then hands the matrix to KLU); MUMPS's default 0.01 is threshold pivoting.
+  double pivotThreshold = 0.0;
+  bool scaling = false;  // ICNTL(8): 77 (MUMPS chooses a scaling) or 0 (none)
+};
+// Timed as makeLinearSolver's (type() is mumps).
+std::unique_ptr<LinearSolver> makeMumpsSolver(const MumpsOptions& options);
 
 // Wall seconds and calls of every solver that makeLinearSolver made in this process, since
 // its start: analyzePattern (ordering and symbolic analysis), factorize (numeric, including

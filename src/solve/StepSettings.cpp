@@ -73,10 +73,12 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
   } else {
     const std::string name = choice(*linear, "solver", "ldlt", linearSolverNames());
     s.linearSolver = *linearSolverFromName(name);
-    if (s.linearSolver == LinearSolverType::ldlt && !s.symmetricSystem())
-      named->error(
-          "solver ldlt needs a symmetric matrix: stabilization { includeInertia no; } "
-          "and continuity { divergenceAt end; }; use klu (or umfpack, sparseLU) here");
+    const bool readsUpperTriangle =
+        s.linearSolver == LinearSolverType::ldlt || s.linearSolver == LinearSolverType::mumps;
+    if (readsUpperTriangle && !s.symmetricSystem())
+      named->error("solver " + name +
+                   " needs a symmetric matrix: stabilization { includeInertia no; } "
+                   "and continuity { divergenceAt end; }; use klu (or umfpack, sparseLU) here");
   }
   return s;
 }

@@ -10,7 +10,7 @@
 //       andersonDepth  3;
 //       refactorize    whenSlow;  // everyIteration | everyStep | whenSlow (see below)
 //   }
-//   linear        { solver ldlt; }   // ldlt | klu | umfpack | sparseLU; default: ldlt
+//   linear        { solver ldlt; }   // ldlt | mumps | klu | umfpack | sparseLU; default: ldlt
 //                 // when the system is symmetric (includeInertia no, divergenceAt end),
 //                 // else klu (benchmarks/linearSolvers/README.md)
 //   stabilization { tauFactor 1; includeInertia no; }

@@ -16,7 +16,13 @@ namespace {
 using SparseMatrix = LinearSolver::SparseMatrix;
 
 const std::vector<LinearSolverType> allTypes{LinearSolverType::sparseLU, LinearSolverType::umfpack,
-                                             LinearSolverType::klu, LinearSolverType::ldlt};
+                                             LinearSolverType::klu, LinearSolverType::ldlt,
+                                             LinearSolverType::mumps};
+
+// ldlt and mumps read the upper triangle only: the symmetric system.
+bool symmetricOnly(LinearSolverType type) {
+  return type == LinearSolverType::ldlt || type == LinearSolverType::mumps;
+}
 
 struct SaddleSystem {
   CaseState state;
@@ -83,7 +89,7 @@ TEST(LinearSolver, AllSolversAgreeOnTheSaddleSystem) {
     const Eigen::VectorXd b = A * exact;
     std::vector<Eigen::VectorXd> solutions;
     for (LinearSolverType type : allTypes) {
-      if (type == LinearSolverType::ldlt && inertia) continue;  // reads the lower triangle only
+      if (symmetricOnly(type) && inertia) continue;
       SCOPED_TRACE(std::string(linearSolverName(type)));
       auto solver = makeLinearSolver(type);
       EXPECT_EQ(solver->type(), type);
@@ -110,7 +116,7 @@ TEST(LinearSolver, RefactorizationOnTheSamePatternStaysAccurate) {
     // Values change by a factor 3 in dt (mass and tau) and by the motion: the pivots kept by
     // KLU's refactorization must still be good, the others refactorize from scratch.
     for (double dt : {1e-3, 1.5e-3, 3e-3, 1e-3}) {
-      s.assemble(dt, type != LinearSolverType::ldlt);  // LDL^T: the symmetric system
+      s.assemble(dt, !symmetricOnly(type));  // LDL^T: the symmetric system
       const SparseMatrix& A = s.assembler.matrix();
       if (!analysed) solver->analyzePattern(A);
       analysed = true;
@@ -181,6 +187,79 @@ TEST(LinearSolver, LdltHandsMatricesThatAreNotQuasiDefiniteToKLU) {
   EXPECT_LT((x - exact).norm(), 1e-14);
 }
 
+// Normwise backward error ||Ax - b|| / (||A|| ||x|| + ||b||), max norms.
+double backwardError(const SparseMatrix& A, const Eigen::VectorXd& x, const Eigen::VectorXd& b) {
+  Eigen::VectorXd rowSums = Eigen::VectorXd::Zero(A.rows());
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it) rowSums[it.row()] += std::abs(it.value());
+  return (A * x - b).lpNorm<Eigen::Infinity>() /
+         (rowSums.maxCoeff() * x.lpNorm<Eigen::Infinity>() + b.lpNorm<Eigen::Infinity>());
+}
+
+// MUMPS's LDL^T without pivoting on the quasi-definite saddle system, under each of the
+// orderings the benchmark compares and with its threshold pivoting: backward stable, and no
+// KLU fallback (its negative pivots are the pressure unknowns).
+TEST(LinearSolver, MumpsSolvesTheQuasiDefiniteSystemToRoundoff) {
+  SaddleSystem s(0.2);
+  s.assemble(1e-3, false);
+  const SparseMatrix& A = s.assembler.matrix();
+  const Eigen::VectorXd b = A * manufactured(s);
+  using Ordering = MumpsOptions::Ordering;
+  for (const Ordering ordering : {Ordering::scotch, Ordering::metis, Ordering::pord, Ordering::amd,
+                                  Ordering::amf, Ordering::qamd})
+    for (const double threshold : {0.0, 0.01}) {
+      SCOPED_TRACE("ordering " + std::to_string(static_cast<int>(ordering)) + ", threshold " +
+                   std::to_string(threshold));
+      auto solver = makeMumpsSolver({ordering, threshold, threshold > 0});
+      EXPECT_EQ(solver->type(), LinearSolverType::mumps);
+      solver->analyzePattern(A);
+      ASSERT_TRUE(solver->factorize(A)) << solver->failure();
+      EXPECT_EQ(solver->fallbacks(), 0);
+      Eigen::VectorXd x;
+      solver->solve(b, x);
+      EXPECT_LT(backwardError(A, x, b), 1e-12);
+      EXPECT_LT(s.blockError(x, manufactured(s)), 1e-10);
+    }
+}
+
+// The inertia check: a symmetric matrix whose negative pivots are not as many as its negative
+// diagonal entries is not quasi-definite, and goes to KLU; a quasi-definite one with the
+// same pattern comes back to MUMPS.
+TEST(LinearSolver, MumpsHandsMatricesOfTheWrongInertiaToKLU) {
+  const Eigen::Vector3d exact(1.0, -2.0, 0.5);
+  Eigen::VectorXd x;
+  Eigen::MatrixXd dense(3, 3);
+  // Quasi-definite: [2 1; 1 3] positive definite, then a negative pressure-like pivot.
+  dense << 2, 1, 1, 1, 3, 0, 1, 0, -4;
+  const SparseMatrix quasiDefinite = fromDense(dense);
+  auto solver = makeLinearSolver(LinearSolverType::mumps);
+  solver->analyzePattern(quasiDefinite);
+  ASSERT_TRUE(solver->factorize(quasiDefinite)) << solver->failure();
+  EXPECT_EQ(solver->fallbacks(), 0);
+  solver->solve(quasiDefinite * exact, x);
+  EXPECT_LT((x - exact).norm(), 1e-14);
+  // Positive diagonal, one negative eigenvalue (det < 0): one negative pivot where none was
+  // expected, in any ordering.
+  dense << 1, 2, 0, 2, 1, 3, 0, 3, 4;
+  const SparseMatrix indefinite = fromDense(dense);
+  ASSERT_TRUE(solver->factorize(indefinite)) << solver->failure();
+  EXPECT_EQ(solver->fallbacks(), 1);
+  solver->solve(indefinite * exact, x);
+  EXPECT_LT((x - exact).norm(), 1e-13);
+  // A zero diagonal entry: not quasi-definite, to KLU without asking MUMPS.
+  dense << 0, 2, 0, 2, 0, 3, 0, 3, 4;
+  const SparseMatrix zeroDiagonal = fromDense(dense);
+  ASSERT_TRUE(solver->factorize(zeroDiagonal)) << solver->failure();
+  EXPECT_EQ(solver->fallbacks(), 2);
+  solver->solve(zeroDiagonal * exact, x);
+  EXPECT_LT((x - exact).norm(), 1e-13);
+  // Back to MUMPS.
+  ASSERT_TRUE(solver->factorize(quasiDefinite));
+  EXPECT_EQ(solver->fallbacks(), 2);
+  solver->solve(quasiDefinite * exact, x);
+  EXPECT_LT((x - exact).norm(), 1e-14);
+}
+
 // The run's summary splits the linear solve by these totals (post/RunStatistics): each call
 // counts once and no total goes down (ReportsSingularMatrices: a failure's reason still
 // comes through the timing wrapper).
@@ -188,21 +267,24 @@ TEST(LinearSolver, TimesEachCallForTheSummary) {
   SaddleSystem s(0.2);
   s.assemble(1e-3, false);
   const SparseMatrix& A = s.assembler.matrix();
-  const LinearSolverTimes before = linearSolverTimes();
-  auto solver = makeLinearSolver(LinearSolverType::ldlt);
-  solver->analyzePattern(A);
-  ASSERT_TRUE(solver->factorize(A)) << solver->failure();
-  ASSERT_TRUE(solver->factorize(A)) << solver->failure();
-  Eigen::VectorXd x;
-  solver->solve(A * manufactured(s), x);
-  EXPECT_LT(s.blockError(x, manufactured(s)), 1e-10);
-  const LinearSolverTimes after = linearSolverTimes();
-  EXPECT_EQ(after.analyses - before.analyses, 1);
-  EXPECT_EQ(after.factorizations - before.factorizations, 2);
-  EXPECT_EQ(after.solves - before.solves, 1);
-  EXPECT_GE(after.analysisSeconds, before.analysisSeconds);
-  EXPECT_GE(after.factorizationSeconds, before.factorizationSeconds);
-  EXPECT_GE(after.solveSeconds, before.solveSeconds);
+  for (const LinearSolverType type : {LinearSolverType::ldlt, LinearSolverType::mumps}) {
+    SCOPED_TRACE(std::string(linearSolverName(type)));
+    const LinearSolverTimes before = linearSolverTimes();
+    auto solver = makeLinearSolver(type);
+    solver->analyzePattern(A);
+    ASSERT_TRUE(solver->factorize(A)) << solver->failure();
+    ASSERT_TRUE(solver->factorize(A)) << solver->failure();
+    Eigen::VectorXd x;
+    solver->solve(A * manufactured(s), x);
+    EXPECT_LT(s.blockError(x, manufactured(s)), 1e-10);
+    const LinearSolverTimes after = linearSolverTimes();
+    EXPECT_EQ(after.analyses - before.analyses, 1);
+    EXPECT_EQ(after.factorizations - before.factorizations, 2);
+    EXPECT_EQ(after.solves - before.solves, 1);
+    EXPECT_GE(after.analysisSeconds, before.analysisSeconds);
+    EXPECT_GE(after.factorizationSeconds, before.factorizationSeconds);
+    EXPECT_GE(after.solveSeconds, before.solveSeconds);
+  }
 }
 
 TEST(LinearSolver, NamesRoundTrip) {

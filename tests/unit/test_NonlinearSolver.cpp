@@ -468,6 +468,7 @@ TEST(StepSettings, DefaultsAndValues) {
   EXPECT_FALSE(defaults.refactorizeGiven);
   EXPECT_TRUE(readSettings("nonlinear { refactorize whenSlow; }").refactorizeGiven);
   EXPECT_EQ(defaults.linearSolver, LinearSolverType::ldlt);
+  EXPECT_EQ(readSettings("linear { solver mumps; }").linearSolver, LinearSolverType::mumps);
   EXPECT_EQ(defaults.tauFactor, 1.0);
   EXPECT_FALSE(defaults.includeInertia);
   // The unsymmetric system gets a pivoting LU by default.
@@ -503,6 +504,9 @@ TEST(StepSettings, BadInputNamesTheKey) {
   expectInputError("linear { solver klu; ordering amd; }", "linear/ordering", "");
   expectInputError("linear { solver ldlt; }\nstabilization { includeInertia yes; }",
                    "linear/solver", "symmetric");
+  expectInputError("linear { solver mumps; }\nstabilization { includeInertia yes; }",
+                   "linear/solver", "solver mumps needs a symmetric matrix");
+  expectInputError("linear { solver cholesky; }", "linear/solver", "mumps");
   expectInputError("stabilization { tauFactor 0; }", "stabilization/tauFactor", "positive");
   expectInputError("stabilization { tauFactor 2; includeInertia yes; }", "stabilization/tauFactor",
                    "below 2");
