@@ -10,6 +10,11 @@
 //                          CHOLMOD's orderings (AMD, METIS, NESDIS) and its supernodal
 //                          factorization, with the fill; benchmarks/scaling/README.md;
 //                          --spdOnly: the rows on SPD values only, to compare BLAS libraries)
+//   linearSolverBenchmark --mumps [--sizes 64,128] [--repeat 3] [--wall]
+//                         (issue 13: the present ldlt against MUMPS with each ordering, with
+//                          and without pivoting and scaling; --wall times by the wall clock,
+//                          which a multithreaded BLAS needs: the thread's CPU time misses
+//                          its other threads)
 //
 // Times are CPU time of this thread (the machine is shared), the median of `repeat` runs.
 // "analyze" runs once per mesh (ordering and symbolic analysis), "factorize" once per
@@ -48,9 +53,11 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+bool wallClock = false;  // --wall
+
 double cpuSeconds() {
   timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  clock_gettime(wallClock ? CLOCK_MONOTONIC : CLOCK_THREAD_CPUTIME_ID, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
@@ -141,22 +148,28 @@ Row eigenSolver(const std::string& name, const SpMat& A, const Eigen::VectorXd& 
   return row;
 }
 
-Row pfemSolver(LinearSolverType type, const SpMat& A, const Eigen::VectorXd& b, int repeat) {
-  Row row{"pfem " + std::string(linearSolverName(type))};
-  auto solver = makeLinearSolver(type);
+Row timeSolver(const std::string& name, LinearSolver& solver, const SpMat& A,
+               const Eigen::VectorXd& b, int repeat) {
+  Row row{name};
   // Every analysis is followed by one factorization with pivoting (what a remesh costs);
   // the repeated factorizations afterwards are what a nonlinear iteration costs.
   row.analyze = timeIt(
       [&] {
-        solver->analyzePattern(A);
-        solver->factorize(A);
+        solver.analyzePattern(A);
+        solver.factorize(A);
       },
       repeat);
-  row.factorize = timeIt([&] { solver->factorize(A); }, repeat);
+  row.factorize = timeIt([&] { solver.factorize(A); }, repeat);
+  if (solver.fallbacks() > 0) row.name += " (KLU fallback)";
   Eigen::VectorXd x(b.size());
-  row.solve = timeIt([&] { solver->solve(b, x); }, repeat);
+  row.solve = timeIt([&] { solver.solve(b, x); }, repeat);
   accuracy(A, b, x, row);
   return row;
+}
+
+Row pfemSolver(LinearSolverType type, const SpMat& A, const Eigen::VectorXd& b, int repeat) {
+  return timeSolver("pfem " + std::string(linearSolverName(type)), *makeLinearSolver(type), A, b,
+                    repeat);
 }
 
 void printRows(const std::vector<Row>& rows) {
@@ -220,7 +233,7 @@ struct CholmodRow {
 
 CholmodRow cholmodRow(const std::string& name, const SpMat& A, const Eigen::VectorXd& b, int repeat,
                       int ordering, bool supernodal) {
-  CholmodRow out{{name}};
+  CholmodRow out{{name}, 0, 0, {}};
   cholmod_common c;
   cholmod_start(&c);
   c.nmethods = 1;
@@ -277,6 +290,45 @@ CholmodRow cholmodRow(const std::string& name, const SpMat& A, const Eigen::Vect
   cholmod_free_factor(&L, &c);
   cholmod_finish(&c);
   return out;
+}
+
+// Issue 13, item 2: MUMPS's multifrontal LDL^T against the present ldlt, per ordering, without
+// pivoting (the default) and with MUMPS's threshold pivoting or scaling.
+void mumpsTables(const std::vector<int>& sizes, int repeat) {
+  using Ordering = MumpsOptions::Ordering;
+  const struct {
+    const char* name;
+    MumpsOptions options;
+  } variants[] = {
+      {"MUMPS AMF (pfem mumps)", {Ordering::amf, 0.0, false}},
+      {"MUMPS AMD", {Ordering::amd, 0.0, false}},
+      {"MUMPS QAMD", {Ordering::qamd, 0.0, false}},
+      {"MUMPS PORD", {Ordering::pord, 0.0, false}},
+      {"MUMPS SCOTCH", {Ordering::scotch, 0.0, false}},
+      {"MUMPS METIS (through CHOLMOD)", {Ordering::metis, 0.0, false}},
+      {"MUMPS AMF, pivoting 0.01", {Ordering::amf, 0.01, false}},
+      {"MUMPS AMF, scaling", {Ordering::amf, 0.0, true}},
+  };
+  for (int perA : sizes) {
+    const System sym = assembleSystem(perA, false);
+    std::printf(
+        "\n### a/%d: %d particles, %d nodes in the mesh, %ld unknowns, %ld non-zeros "
+        "(symmetric, includeInertia no)\n\n",
+        perA, sym.particles, sym.activeNodes, static_cast<long>(sym.matrix.rows()),
+        static_cast<long>(sym.matrix.nonZeros()));
+    std::printf(
+        "| solver | analyze ms | factorize ms | solve ms | backward error |\n"
+        "|---|---:|---:|---:|---:|\n");
+    std::vector<Row> rows{pfemSolver(LinearSolverType::ldlt, sym.matrix, sym.rhs, repeat)};
+    auto print = [](const Row& r) {
+      std::printf("| %-36s | %9.1f | %9.1f | %7.2f | %8.1e |\n", r.name.c_str(), 1e3 * r.analyze,
+                  1e3 * r.factorize, 1e3 * r.solve, r.backwardError);
+      std::fflush(stdout);
+    };
+    print(rows.back());
+    for (const auto& v : variants)
+      print(timeSolver(v.name, *makeMumpsSolver(v.options), sym.matrix, sym.rhs, repeat));
+  }
 }
 
 // Issue 13, item 2: the orderings and the supernodal factorization at 1e4-1e5 unknowns.
@@ -445,7 +497,7 @@ std::vector<int> parseSizes(const char* text) {
 int main(int argc, char** argv) {
   std::vector<int> sizes{8, 16, 32, 64};
   int repeat = 15, steps = 40;
-  bool onlySteps = false, defaultOnly = false, orderings = false, spdOnly = false;
+  bool onlySteps = false, defaultOnly = false, orderings = false, spdOnly = false, mumps = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
       sizes = parseSizes(argv[++i]);
@@ -459,14 +511,23 @@ int main(int argc, char** argv) {
       orderings = true;
     else if (!std::strcmp(argv[i], "--spdOnly"))
       orderings = spdOnly = true;
+    else if (!std::strcmp(argv[i], "--mumps"))
+      mumps = true;
+    else if (!std::strcmp(argv[i], "--wall"))
+      wallClock = true;
     else if (!std::strcmp(argv[i], "--defaultOnly"))
       defaultOnly = onlySteps = true;
     else {
       std::fprintf(stderr,
                    "usage: linearSolverBenchmark [--sizes 8,16,32,64] [--repeat 15] "
-                   "[--steps 40] [--onlySteps] [--defaultOnly] [--orderings] [--spdOnly]\n");
+                   "[--steps 40] [--onlySteps] [--defaultOnly] [--orderings] [--spdOnly] "
+                   "[--mumps] [--wall]\n");
       return 1;
     }
+  }
+  if (mumps) {
+    mumpsTables(sizes, repeat);
+    return 0;
   }
   if (orderings) {
     orderingTables(sizes, repeat, spdOnly);
