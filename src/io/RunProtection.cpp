@@ -19,8 +19,13 @@ std::vector<std::string> protectLaterResults(const std::filesystem::path& caseDi
                                              bool continuing) {
   namespace fs = std::filesystem;
   std::vector<fs::path> later, ofThisStart;
+  // The start folder itself is never "later": its name is the time rounded to
+  // timePrecision, which may exceed the exact time it holds (0.961178 for 0.9611776981,
+  // the last good state a failed run writes).
   for (const TimeFolder& t : listTimeFolders(caseDir))
-    if (t.value > startTime + 1e-12 * std::max(1.0, std::abs(startTime))) later.push_back(t.path);
+    if (t.path.filename() != startTimeName &&
+        t.value > startTime + 1e-12 * std::max(1.0, std::abs(startTime)))
+      later.push_back(t.path);
   const fs::path post = caseDir / "postProcessing";
   if (fs::is_directory(post))
     for (const auto& function : fs::directory_iterator(post))

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "core/InputError.hpp"
+#include "io/RunProtection.hpp"
 #include "io/TimeNames.hpp"
 
 namespace fs = std::filesystem;
@@ -108,4 +109,18 @@ TEST(TimeNames, EmptyCaseHasNoTimeFoldersAndMissingCaseIsAnError) {
   TempCase tempCase;
   EXPECT_TRUE(listTimeFolders(tempCase.path()).empty());
   EXPECT_THROW(listTimeFolders(tempCase.path() / "missing"), pfem::InputError);
+}
+
+// A failed run writes its last good state under the time's name at timePrecision, which may
+// round up (0.961178 for 0.9611776981): a restart from that folder must not count the folder
+// itself as a result after its start (it was refused, "results after the start time
+// 0.961178 exist: 0.961178"), while a truly later folder still is.
+TEST(TimeNames, TheStartFolderIsNotLaterThanItsOwnTimeWhenItsNameRoundsUp) {
+  TempCase tempCase;
+  fs::create_directories(tempCase.path() / "0.961178");
+  EXPECT_NO_THROW(
+      pfem::protectLaterResults(tempCase.path(), 0.9611776981, "0.961178", false, true));
+  fs::create_directories(tempCase.path() / "0.97");
+  EXPECT_THROW(pfem::protectLaterResults(tempCase.path(), 0.9611776981, "0.961178", false, true),
+               pfem::InputError);
 }
