@@ -70,6 +70,7 @@ TimeStepControl::TimeStepControl(const ControlDict& control, const TimeStepContr
 double TimeStepControl::propose(const Nodes& nodes, double time, const WriteSchedule& writes,
                                 double maxStep) {
   double dt = control_.deltaT;
+  proposedFrom_ = previous_;
   if (control_.adjustTimeStep) {
     double courantLimit = control_.maxDeltaT;
     for (std::size_t i = 0; i < nodes.size(); ++i) {

@@ -55,6 +55,11 @@ class TimeStepControl {
 
   // The step just failed: halve it. False when the result is below minDeltaT.
   bool halve();
+  // The run stops before the step it could not take: what save() writes from now on is the
+  // step the state came with (the previous step, unclipped), not the halved one below
+  // minDeltaT, so that a restart from the last good state (after lowering maxCo, say)
+  // starts as the run did at that time instead of failing at once.
+  void abandonStep() { unclipped_ = previous_ = proposedFrom_; }
 
   double current() const { return current_; }
   // The time the proposed step ends on exactly (a write or end time), or a negative
@@ -73,6 +78,7 @@ class TimeStepControl {
   double previous_;
   double current_ = 0.0;
   double unclipped_ = 0.0;
+  double proposedFrom_ = 0;  // previous_ when the step being taken was proposed
   double landing_ = -1.0;
 };
 

@@ -98,6 +98,29 @@ TEST(TimeStepControl, HalvingStopsBelowMinDeltaT) {
   EXPECT_FALSE(control.halve());                       // 6.25e-5 < 1e-4
 }
 
+// A run that stops at minDeltaT writes its last good state; that folder must carry the
+// step the state came with, not the halved one below minDeltaT (a restart from it, after
+// lowering maxCo say, failed at once: it began at 9e-8 s with minDeltaT 1e-7).
+TEST(TimeStepControl, AnAbandonedStepSavesTheStepTheStateCameWith) {
+  const ControlDict c = adjustable();
+  const Nodes n = oneParticle(0.1, 0.01);
+  WriteSchedule writes(c, 0.0, 0);
+  TimeStepControl control(c, TimeStepControls{1e-4, 1.2});
+  const double first = control.propose(n, 0.0, writes);  // deltaT, 1e-3: accepted
+  const double second = control.propose(n, first, writes);
+  EXPECT_DOUBLE_EQ(second, 1.2 * first);
+  while (control.halve()) {
+  }
+  control.abandonStep();
+  CaseState saved;
+  control.save(saved);
+  EXPECT_EQ(saved.solverState.at("deltaT"), first);
+  // Restarted from it, the run proposes the step that failed, as the straight run did.
+  TimeStepControl restarted(c, TimeStepControls{1e-4, 1.2});
+  restarted.restore(saved);
+  EXPECT_EQ(restarted.propose(n, first, writes), second);
+}
+
 TEST(TimeStepControl, RestartContinuesTheSameSequence) {
   // A run continued from a write time with the saved unclipped step proposes the same
   // steps as the straight run: the basis of an exact restart.

@@ -177,6 +177,7 @@ int main(int argc, char** argv) {
         // The last good state goes into its own folder, never over the start folder: when no
         // step was taken since the start, there is nothing new to keep.
         const bool stepsTaken = state.timeIndex > startIndex;
+        timeStep.abandonStep();
         if (stepsTaken) output.write(state);
         output.finish();
         char minimum[32];
