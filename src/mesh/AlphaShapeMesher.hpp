@@ -50,7 +50,9 @@ class AlphaShapeMesher {
 
 // Flags from a given mesh, without CGAL: a particle is freeSurface if it lies on an edge
 // used by exactly one triangle, isolated if it is in no triangle, interface if it shares
-// a triangle with a particle of another material. Wall nodes keep only the wall flag.
+// a triangle with a particle of another material. Wall nodes keep only the wall flag. A
+// piece of the mesh with no free-surface particle (a particle walled in by wall-wall-particle
+// triangles in a corner) gets one, its first particle: the pressure's reference.
 void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles);
 
 // Drops the triangles made of two wall nodes and one free-surface particle that reach

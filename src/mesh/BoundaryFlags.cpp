@@ -7,6 +7,44 @@
 
 namespace pfem {
 
+namespace {
+// A piece of the mesh (triangles joined by shared nodes, wall nodes included) with no
+// free-surface particle has no p = 0 anywhere, and when its outline is all wall nodes held
+// by their conditions, a constant pressure over it is in the null space of the step system:
+// the factorization fails at every dt ("KLU: singular matrix"). It happens to a particle
+// left alone in a corner, in a fan of wall-wall-particle triangles whose outer edges join
+// wall nodes across the corner (damBreak at a/32, t = 0.961 s: every halved step failed).
+// Such a piece is walled in only by the mesh (its outer edges face air), so its first
+// particle is given the free-surface flag, the pressure reference p = 0; a fluid body that
+// is really closed (a full box) then has its pressure relative to that particle.
+void givePressureReferenceToWalledInPieces(Nodes& nodes, const std::vector<Triangle>& triangles) {
+  std::vector<int> parent(nodes.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
+  auto root = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (const Triangle& t : triangles) {
+    const int a = root(t[0]);
+    for (int k = 1; k < 3; ++k) {
+      const int b = root(t[k]);
+      if (b != a) parent[b] = a;
+    }
+  }
+  // Per piece: whether it has a free-surface particle, and its first particle.
+  std::vector<char> referenced(nodes.size(), 0);
+  std::vector<int> first(nodes.size(), -1);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (nodes.isWall(i) || (nodes.flags[i] & NodeFlag::isolated)) continue;
+    const int r = root(int(i));
+    if (nodes.flags[i] & NodeFlag::freeSurface) referenced[r] = 1;
+    if (first[r] < 0) first[r] = int(i);
+  }
+  for (std::size_t r = 0; r < nodes.size(); ++r)
+    if (first[r] >= 0 && !referenced[r]) nodes.flags[first[r]] |= NodeFlag::freeSurface;
+}
+}  // namespace
+
 void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles) {
   const std::size_t n = nodes.size();
   constexpr std::uint8_t meshFlags =
@@ -54,6 +92,7 @@ void setBoundaryFlags(Nodes& nodes, const std::vector<Triangle>& triangles) {
     if (otherMaterial) flags |= NodeFlag::interface;
     nodes.flags[i] = flags;
   }
+  givePressureReferenceToWalledInPieces(nodes, triangles);
 }
 
 }  // namespace pfem

@@ -227,6 +227,42 @@ TEST(AlphaShapeMesher, FlagsAreRecomputedNotAccumulated) {
   EXPECT_EQ(nodes.flags[interior], 0);
 }
 
+// A particle walled in by a fan of wall-wall-particle triangles (a particle left in a
+// corner) has every edge in two triangles, so no free-surface flag of its own; its piece of
+// the mesh would then have no p = 0 anywhere and a singular step system. It gets the flag
+// (the pressure reference); a piece that has a free-surface particle is left as it is.
+TEST(AlphaShapeMesher, AWalledInParticleIsThePressureReferenceOfItsPiece) {
+  const double h = 0.1;
+  Nodes nodes;
+  addWallNode(nodes, {0, 0}, h);
+  addWallNode(nodes, {h, 0}, h);
+  addWallNode(nodes, {0, h}, h);
+  addParticle(nodes, {0.3 * h, 0.3 * h}, h);  // node 3, inside the three wall nodes
+  const std::vector<Triangle> fan{{0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  setBoundaryFlags(nodes, fan);
+  EXPECT_TRUE(nodes.flags[3] & NodeFlag::freeSurface);
+
+  // The same fan beside a lattice block sharing none of its nodes: the block keeps its
+  // interior particles unflagged, the fan's particle is flagged.
+  Nodes both = squareLattice(4, h);
+  const int offset = int(both.size());
+  for (int k = 0; k < 4; ++k)
+    both.add(nodes.x[k] + Vector(1.0, 0), Vector::Zero(), h, std::int64_t(offset + k),
+             k < 3 ? -1 : 0, k < 3 ? 0 : -1, k < 3 ? NodeFlag::wall : 0);
+  std::vector<Triangle> triangles;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      const int a = j * 4 + i;
+      triangles.push_back({a, a + 1, a + 5});
+      triangles.push_back({a, a + 5, a + 4});
+    }
+  for (const Triangle& t : fan) triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  setBoundaryFlags(both, triangles);
+  EXPECT_FALSE(both.flags[1 * 4 + 1] & NodeFlag::freeSurface);  // (1,1): interior
+  EXPECT_TRUE(both.flags[0] & NodeFlag::freeSurface);           // the block's corner
+  EXPECT_TRUE(both.flags[offset + 3] & NodeFlag::freeSurface);
+}
+
 TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursClose) {
   const int m = 100;
   const double h = 0.01;
