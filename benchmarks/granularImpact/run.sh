@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # granularImpact benchmark (issue 10, item 4): the 50 degree case of
-# tutorials/granularImpact at three particle spacings, H/10, H/15 (the tutorial's) and H/17.5
-# (H = 0.3 m, the block's height; H/20 fails in the solver, README.md), run to t = 1.6 s,
-# past the peak. Prints a table: particles,
+# tutorials/granularImpact at four particle spacings, H/10, H/15 (the tutorial's), H/17.5
+# (H = 0.3 m, the block's height) and H/20 by default, run to t = 2.5 s as the tutorial
+# (on the noSlip bed the 50 degree peak comes at about 1.5 s). Prints a table: particles,
 # steps (retries), the solver's wall time and the process's CPU time, the first contact,
 # the peak of the normal force on the obstacle (0.05 s running median, as
 # plotGranularImpact.py takes it) and its time, the largest single-step force and its time,
@@ -22,7 +22,7 @@ usage() {
 Usage: benchmarks/granularImpact/run.sh [-quick] [-levels "L1 L2 ..."] [-maxCo C] [-keep] [-help]
 
   -quick           H/10 and H/15 only
-  -levels "..."    the spacings as H/L (default "10 15 17.5")
+  -levels "..."    the spacings as H/L (default "10 15 17.5 20")
   -maxCo C         the Courant number of system/controlDict (default the tutorial's, 0.5)
   -keep            keep the temporary case folders (their path is printed)
   -help            print this and exit
@@ -32,7 +32,7 @@ USAGE
 }
 
 keep=no
-levels=(10 15 17.5)  # H / spacing; H/20 fails in the solver (README)
+levels=(10 15 17.5 20)  # H / spacing
 maxCo=""
 while (($#)); do
   case "$1" in
@@ -55,7 +55,7 @@ while (($#)); do
 done
 
 theta=50
-endTime=1.6
+endTime=2.5
 
 . "$here/../BenchmarkFunctions"
 requireApplications "$bin" blockPfemMesh pfemFoamLikeSolver
