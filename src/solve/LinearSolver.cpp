@@ -287,6 +287,36 @@ class PreorderedLdlt
   }
 };
 
+// The pivoting solver that a solver without pivoting (ldlt, mumps) hands a matrix to when its
+// factorization's inertia or pivots say the matrix is not quasi-definite: KLU, analysed once
+// per pattern on first use, and counted.
+class KluFallback {
+ public:
+  void patternChanged() { analysed_ = false; }
+  // Factorizes `matrix` with KLU and uses it for the solves until reset() (false, and the
+  // reason in `failure`, when KLU fails too).
+  bool factorize(const LinearSolver::SparseMatrix& matrix, std::string& failure) {
+    if (!solver_) solver_ = std::make_unique<KluSolver>();
+    if (!analysed_) {
+      solver_->analyzePattern(matrix);
+      analysed_ = true;
+    }
+    ++count_;
+    inUse_ = solver_->factorize(matrix);
+    if (!inUse_) failure = solver_->failure();
+    return inUse_;
+  }
+  void reset() { inUse_ = false; }  // the solver's own factorization succeeded
+  bool inUse() const { return inUse_; }
+  void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) { solver_->solve(b, x); }
+  long count() const { return count_; }
+
+ private:
+  std::unique_ptr<KluSolver> solver_;
+  bool analysed_ = false, inUse_ = false;
+  long count_ = 0;
+};
+
 // Eigen SimplicialLDLT for the symmetric step system (includeInertia no, divergence at the
 // end of the step) on the matrix permuted by AmdPermutation: lumped mass and
 // viscosity (positive definite) on the velocities, -tau times a Laplacian (negative
@@ -303,28 +333,20 @@ class LdltSolver final : public LinearSolver {
     requireCompressedSquare(matrix);
     ordering_.analyze(matrix);
     ldlt_.analyzePreordered(ordering_.permutedPattern());  // the elimination tree: no values
-    fallbackAnalysed_ = false;
+    fallback_.patternChanged();
   }
   bool factorize(const SparseMatrix& matrix) override {
     const SparseMatrix& permuted = ordering_.gather(matrix);
     ldlt_.factorize(permuted);
     if (ldlt_.info() == Eigen::Success && pivotsAgreeWithBlocks(permuted)) {
-      usingFallback_ = false;
+      fallback_.reset();
       return true;
     }
-    if (!fallback_) fallback_ = std::make_unique<KluSolver>();
-    if (!fallbackAnalysed_) {
-      fallback_->analyzePattern(matrix);
-      fallbackAnalysed_ = true;
-    }
-    ++fallbacks_;
-    usingFallback_ = fallback_->factorize(matrix);
-    if (!usingFallback_) failure_ = fallback_->failure();
-    return usingFallback_;
+    return fallback_.factorize(matrix, failure_);
   }
   void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
-    if (usingFallback_) {
-      fallback_->solve(b, x);
+    if (fallback_.inUse()) {
+      fallback_.solve(b, x);
       return;
     }
     ordering_.toPermuted(b, work_);
@@ -332,7 +354,7 @@ class LdltSolver final : public LinearSolver {
     ordering_.fromPermuted(solution_, x);
   }
   LinearSolverType type() const override { return LinearSolverType::ldlt; }
-  long fallbacks() const override { return fallbacks_; }
+  long fallbacks() const override { return fallback_.count(); }
 
  private:
   // D_k has the sign of the diagonal entry B_kk and is not negligible against it.
@@ -348,9 +370,7 @@ class LdltSolver final : public LinearSolver {
   AmdPermutation ordering_;
   PreorderedLdlt ldlt_;
   Eigen::VectorXd work_, solution_;
-  std::unique_ptr<KluSolver> fallback_;
-  bool fallbackAnalysed_ = false, usingFallback_ = false;
-  long fallbacks_ = 0;
+  KluFallback fallback_;
 };
 
 // METIS nested dissection of a symmetric pattern through CHOLMOD (Debian's sequential MUMPS
@@ -476,7 +496,7 @@ class MumpsSolver final : public LinearSolver {
       throw std::runtime_error(
           "MUMPS analysis failed, INFOG(1) = " + std::to_string(mumps_->infog[0]) +
           ", INFOG(2) = " + std::to_string(mumps_->infog[1]));
-    fallbackAnalysed_ = false;
+    fallback_.patternChanged();
   }
   bool factorize(const SparseMatrix& matrix) override {
     const double* from = matrix.valuePtr();
@@ -492,22 +512,14 @@ class MumpsSolver final : public LinearSolver {
     }
     if (quasiDefiniteDiagonal && factorizeWithMumps() &&
         (options_.pivotThreshold > 0 || mumps_->infog[11] == negativeDiagonal)) {
-      usingFallback_ = false;
+      fallback_.reset();
       return true;
     }
-    if (!fallback_) fallback_ = std::make_unique<KluSolver>();
-    if (!fallbackAnalysed_) {
-      fallback_->analyzePattern(matrix);
-      fallbackAnalysed_ = true;
-    }
-    ++fallbacks_;
-    usingFallback_ = fallback_->factorize(matrix);
-    if (!usingFallback_) failure_ = fallback_->failure();
-    return usingFallback_;
+    return fallback_.factorize(matrix, failure_);
   }
   void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
-    if (usingFallback_) {
-      fallback_->solve(b, x);
+    if (fallback_.inUse()) {
+      fallback_.solve(b, x);
       return;
     }
     if (x.data() != b.data()) x = b;  // MUMPS overwrites the right-hand side with x
@@ -520,7 +532,7 @@ class MumpsSolver final : public LinearSolver {
                                std::to_string(mumps_->infog[0]));
   }
   LinearSolverType type() const override { return LinearSolverType::mumps; }
-  long fallbacks() const override { return fallbacks_; }
+  long fallbacks() const override { return fallback_.count(); }
 
  private:
   // JOB = 2; a workspace that the analysis estimated too small (delayed pivots, with
@@ -556,9 +568,7 @@ class MumpsSolver final : public LinearSolver {
   std::vector<MUMPS_INT> rows_, columns_, pivotPositions_;
   std::vector<int> upperEntries_, diagonalEntries_;
   std::vector<double> values_;
-  std::unique_ptr<KluSolver> fallback_;
-  bool fallbackAnalysed_ = false, usingFallback_ = false;
-  long fallbacks_ = 0;
+  KluFallback fallback_;
 };
 
 // The process's totals behind linearSolverTimes(). The step solver calls its linear solver
