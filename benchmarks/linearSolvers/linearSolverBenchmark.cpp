@@ -112,6 +112,14 @@ System assembleSystem(int perA, bool inertia) {
   return s;
 }
 
+// The heading of one system's table: its size, nonzeros and `what` (the assembly variant).
+void printSystemHeading(int perA, const System& s, const std::string& what) {
+  std::printf(
+      "\n### a/%d: %d particles, %d nodes in the mesh, %ld unknowns, %ld non-zeros (%s)\n\n", perA,
+      s.particles, s.activeNodes, static_cast<long>(s.matrix.rows()),
+      static_cast<long>(s.matrix.nonZeros()), what.c_str());
+}
+
 struct Row {
   std::string name;
   double analyze = 0, factorize = 0, solve = 0, backwardError = 0;
@@ -181,11 +189,9 @@ void printRows(const std::vector<Row>& rows) {
 void solverTables(const std::vector<int>& sizes, int repeat) {
   for (int perA : sizes) {
     const System s = assembleSystem(perA, true);
-    std::printf(
-        "\n### a/%d: %d particles, %d nodes in the mesh, %ld unknowns, %ld non-zeros "
-        "(dt = %.2e s)\n\n",
-        perA, s.particles, s.activeNodes, static_cast<long>(s.matrix.rows()),
-        static_cast<long>(s.matrix.nonZeros()), stepFor(perA));
+    char step[32];
+    std::snprintf(step, sizeof step, "dt = %.2e s", stepFor(perA));
+    printSystemHeading(perA, s, step);
     std::printf(
         "| solver (unsymmetric, includeInertia yes) | analyze ms | factorize ms | solve ms | "
         "backward error |\n");
@@ -311,11 +317,7 @@ void mumpsTables(const std::vector<int>& sizes, int repeat) {
   };
   for (int perA : sizes) {
     const System sym = assembleSystem(perA, false);
-    std::printf(
-        "\n### a/%d: %d particles, %d nodes in the mesh, %ld unknowns, %ld non-zeros "
-        "(symmetric, includeInertia no)\n\n",
-        perA, sym.particles, sym.activeNodes, static_cast<long>(sym.matrix.rows()),
-        static_cast<long>(sym.matrix.nonZeros()));
+    printSystemHeading(perA, sym, "symmetric, includeInertia no");
     std::printf(
         "| solver | analyze ms | factorize ms | solve ms | backward error |\n"
         "|---|---:|---:|---:|---:|\n");
@@ -336,11 +338,7 @@ void mumpsTables(const std::vector<int>& sizes, int repeat) {
 void orderingTables(const std::vector<int>& sizes, int repeat, bool spdOnly) {
   for (int perA : sizes) {
     const System sym = assembleSystem(perA, false);
-    std::printf(
-        "\n### a/%d: %d particles, %d nodes in the mesh, %ld unknowns, %ld non-zeros "
-        "(symmetric, includeInertia no)\n\n",
-        perA, sym.particles, sym.activeNodes, static_cast<long>(sym.matrix.rows()),
-        static_cast<long>(sym.matrix.nonZeros()));
+    printSystemHeading(perA, sym, "symmetric, includeInertia no");
     std::printf(
         "| solver | analyze ms | factorize ms | solve ms | backward error | nnz(L) | "
         "flops (1e6) |\n|---|---:|---:|---:|---:|---:|---:|\n");
