@@ -148,6 +148,13 @@ TEST(FixedPointIteration, ReportsMapFailuresDivergenceAndExceptions) {
 
 TransportProperties water() { return TransportProperties::newtonian("water", 1000.0, 1e-3); }
 
+// Adds a BinghamMohrCoulomb material named `name` to `t`.
+void addBinghamMohrCoulomb(TransportProperties& t, const std::string& name,
+                           const BinghamMohrCoulomb::Parameters& parameters) {
+  t.materials.push_back(
+      {name, std::make_shared<BinghamMohrCoulomb>(name, parameters), std::nullopt});
+}
+
 constexpr double a = 0.05715, g = 9.81;
 
 CaseState damBreakColumn() {
@@ -363,14 +370,13 @@ StratifiedTank stratifiedTank() {
   for (std::size_t n = 0; n < state.nodes.size(); ++n)
     if (!state.nodes.isWall(n)) state.nodes.material[n] = state.nodes.x[n].y() < 0.055 ? 1 : 0;
   TransportProperties t = water();
-  BinghamMohrCoulomb::Parameters landslide;
-  landslide.density = 2000;
-  landslide.viscosity = 1;
-  landslide.frictionAngleDegrees = 30;
-  landslide.cohesion = 1e4;
-  landslide.regularization = 1000;
-  t.materials.push_back(
-      {"landslide", std::make_shared<BinghamMohrCoulomb>("landslide", landslide), std::nullopt});
+  addBinghamMohrCoulomb(t, "landslide",
+                        {.density = 2000,
+                         .viscosity = 1,
+                         .frictionAngleDegrees = 30,
+                         .cohesion = 1e4,
+                         .regularization = 1000,
+                         .shearModulus = std::nullopt});
   return {state, t};
 }
 
@@ -431,14 +437,13 @@ TEST(PfemStepSolver, ADilationAskedOfAMohrCoulombPlugInACornerCostsNoViscousPres
   CaseState state = makeLatticeTank(o);
   state.nodes.materialNames = {"sand"};
   TransportProperties transport;
-  BinghamMohrCoulomb::Parameters sand;
-  sand.density = 1379;
-  sand.viscosity = 1;
-  sand.frictionAngleDegrees = 35;
-  sand.cohesion = 0;
-  sand.regularization = 10;
-  transport.materials.push_back(
-      {"sand", std::make_shared<BinghamMohrCoulomb>("sand", sand), std::nullopt});
+  addBinghamMohrCoulomb(transport, "sand",
+                        {.density = 1379,
+                         .viscosity = 1,
+                         .frictionAngleDegrees = 35,
+                         .cohesion = 0,
+                         .regularization = 10,
+                         .shearModulus = std::nullopt});
   StepSettings settings;
   settings.maxIterations = 80;
   PfemStepSolver solver(settings, transport);
