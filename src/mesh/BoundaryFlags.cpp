@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/DisjointSets.hpp"
 #include "mesh/AlphaShapeMesher.hpp"
 
 namespace pfem {
@@ -18,25 +19,17 @@ namespace {
 // particle is given the free-surface flag, the pressure reference p = 0; a fluid body that
 // is really closed (a full box) then has its pressure relative to that particle.
 void givePressureReferenceToWalledInPieces(Nodes& nodes, const std::vector<Triangle>& triangles) {
-  std::vector<int> parent(nodes.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
-  auto root = [&](int a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
+  DisjointSets pieces(nodes.size());
   for (const Triangle& t : triangles) {
-    const int a = root(t[0]);
-    for (int k = 1; k < 3; ++k) {
-      const int b = root(t[k]);
-      if (b != a) parent[b] = a;
-    }
+    pieces.join(t[1], t[0]);
+    pieces.join(t[2], t[0]);
   }
   // Per piece: whether it has a free-surface particle, and its first particle.
   std::vector<char> referenced(nodes.size(), 0);
   std::vector<int> first(nodes.size(), -1);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (nodes.isWall(i) || (nodes.flags[i] & NodeFlag::isolated)) continue;
-    const int r = root(int(i));
+    const int r = pieces.root(int(i));
     if (nodes.flags[i] & NodeFlag::freeSurface) referenced[r] = 1;
     if (first[r] < 0) first[r] = int(i);
   }

@@ -4,38 +4,31 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/DisjointSets.hpp"
 #include "geometry/Scene.hpp"
 
 namespace pfem {
-
-namespace {
-int findRoot(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-}  // namespace
 
 std::vector<char> mainBody(const Nodes& nodes, const std::vector<Triangle>& triangles,
                            int material) {
   const int count = static_cast<int>(nodes.size());
   auto ofMaterial = [&](int n) { return !nodes.isWall(n) && nodes.material[n] == material; };
-  std::vector<int> parent(count);
-  for (int i = 0; i < count; ++i) parent[i] = i;
+  DisjointSets pieces(nodes.size());
   std::vector<char> meshed(count, 0);
   for (const Triangle& t : triangles)
     for (int a = 0; a < 3; ++a) {  // the edges of a triangle
       const int n = t[a], m = t[(a + 1) % 3];
       if (ofMaterial(n)) meshed[n] = 1;
-      if (ofMaterial(n) && ofMaterial(m)) parent[findRoot(parent, n)] = findRoot(parent, m);
+      if (ofMaterial(n) && ofMaterial(m)) pieces.join(n, m);
     }
   std::vector<int> size(count, 0);
   int largest = -1;
   for (int i = 0; i < count; ++i)
-    if (meshed[i] && ++size[findRoot(parent, i)] > (largest < 0 ? 0 : size[largest]))
-      largest = findRoot(parent, i);
+    if (meshed[i] && ++size[pieces.root(i)] > (largest < 0 ? 0 : size[largest]))
+      largest = pieces.root(i);
   std::vector<char> body(count, 0);
   if (largest >= 0)
-    for (int i = 0; i < count; ++i) body[i] = meshed[i] && findRoot(parent, i) == largest;
+    for (int i = 0; i < count; ++i) body[i] = meshed[i] && pieces.root(i) == largest;
   return body;
 }
 
