@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/Stopwatch.hpp"
 #include "io/NameTable.hpp"
 #include "post/CentreOfMass.hpp"
 #include "post/FrontPosition.hpp"
@@ -51,10 +52,12 @@ std::string describeExtent(const BoundingBox& extent) {
   return text;
 }
 
-std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(
+namespace {
+// The functions' names (their keys) with the functions made of them.
+std::vector<std::pair<std::string, std::unique_ptr<FunctionObject>>> makeNamedFunctionObjects(
     const Dictionary* functions, const FunctionContext& context,
     const std::vector<std::string>& onlyTypes) {
-  std::vector<std::unique_ptr<FunctionObject>> result;
+  std::vector<std::pair<std::string, std::unique_ptr<FunctionObject>>> result;
   if (!functions) return result;
   for (const std::string& name : functions->keys()) {
     const Dictionary& dict = functions->subDict(name);
@@ -62,19 +65,57 @@ std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(
     if (!onlyTypes.empty() && std::find(onlyTypes.begin(), onlyTypes.end(),
                                         dict.get<std::string>("type")) == onlyTypes.end())
       continue;
-    result.push_back(make(name, dict, context));
+    result.emplace_back(name, make(name, dict, context));
   }
   return result;
+}
+}  // namespace
+
+std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(
+    const Dictionary* functions, const FunctionContext& context,
+    const std::vector<std::string>& onlyTypes) {
+  std::vector<std::unique_ptr<FunctionObject>> result;
+  for (auto& named : makeNamedFunctionObjects(functions, context, onlyTypes))
+    result.push_back(std::move(named.second));
+  return result;
+}
+
+FunctionObjectList::FunctionObjectList(const Dictionary* functions, const FunctionContext& context,
+                                       const std::vector<std::string>& onlyTypes) {
+  for (auto& named : makeNamedFunctionObjects(functions, context, onlyTypes)) {
+    names_.push_back(named.first);
+    functions_.push_back(std::move(named.second));
+  }
+  seconds_.assign(functions_.size(), 0.0);
 }
 
 std::string FunctionObjectList::execute(const CaseState& state) {
   std::string progress;
-  for (const auto& f : functions_) {
-    f->execute(state);
-    const std::string p = f->progress();
+  for (std::size_t k = 0; k < functions_.size(); ++k) {
+    const Stopwatch clock;
+    functions_[k]->execute(state);
+    seconds_[k] += clock.seconds();
+    const std::string p = functions_[k]->progress();
     if (!p.empty()) progress += "  " + p;
   }
   return progress;
+}
+
+std::string FunctionObjectList::timing() const {
+  std::string text;
+  char entry[160];
+  for (std::size_t k = 0; k < functions_.size(); ++k) {
+    std::snprintf(entry, sizeof entry, "%s%s %.3f s", k ? ", " : "", names_[k].c_str(),
+                  seconds_[k]);
+    text += entry;
+  }
+  return text;
+}
+
+double FunctionObjectList::seconds() const {
+  double sum = 0.0;
+  for (const double s : seconds_) sum += s;
+  return sum;
 }
 
 void FunctionObjectList::flush() const {

@@ -64,18 +64,23 @@ class FunctionObjectList {
  public:
   // See makeFunctionObjects.
   FunctionObjectList(const Dictionary* functions, const FunctionContext& context,
-                     const std::vector<std::string>& onlyTypes = {})
-      : functions_(makeFunctionObjects(functions, context, onlyTypes)) {}
+                     const std::vector<std::string>& onlyTypes = {});
 
   // Runs each function on `state`; returns their progress, "  name value" each.
   std::string execute(const CaseState& state);
   void flush() const;
   // The functions' summaries, one line each ("name: ...").
   std::string summary() const;
+  // What each function's execute() took over the run, in wall-clock seconds: "name 0.123 s"
+  // joined by ", " ("" without functions). So a user sees what a function object costs.
+  std::string timing() const;
+  double seconds() const;  // all of them
   std::size_t size() const { return functions_.size(); }
 
  private:
+  std::vector<std::string> names_;
   std::vector<std::unique_ptr<FunctionObject>> functions_;
+  std::vector<double> seconds_;
 };
 
 }  // namespace pfem

@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/InputError.hpp"
 #include "post/DataFile.hpp"
+#include "post/FunctionObject.hpp"
 #include "post/MassInRegion.hpp"
 
 using namespace pfem;
@@ -59,7 +61,9 @@ class TempCase {
            "water { transportModel Newtonian; rho 1000; mu 1e-3; }\n";
   }
   ~TempCase() { fs::remove_all(dir_); }
-  FunctionContext context() const { return {dir_, "0", {"sand", "water"}, {"bed", "obstacle"}}; }
+  FunctionContext context() const {
+    return {dir_, "0", {"sand", "water"}, {"bed", "obstacle"}, std::nullopt};
+  }
   const fs::path& dir() const { return dir_; }
 
  private:
@@ -136,6 +140,30 @@ TEST(MassInRegion, WritesTheMassInKgPerMetreAndOverTheWidth) {
   EXPECT_EQ(particles, 2);
   EXPECT_NEAR(total, 1500 * 0.09, 1e-9);
   EXPECT_NEAR(width, 0.3 * 1500 * 0.01, 1e-9);
+}
+
+// The list the solver runs after each step times each function, so that the run's summary
+// can say what a function object costs: the names in the dictionary's order, each with its
+// seconds, which add up to the total.
+TEST(MassInRegion, TheFunctionListTimesEachFunctionByName) {
+  const TempCase c;
+  CaseState state = scene();
+  const Dictionary functions = Dictionary::fromString(
+      "over { type massInRegion; material sand; halfPlane { patch obstacle; side right; } }"
+      "back { type massInRegion; material sand; halfPlane { patch obstacle; side left; } }");
+  FunctionObjectList list(&functions, c.context());
+  ASSERT_EQ(list.size(), 2u);
+  for (int step = 1; step <= 3; ++step) {
+    state.time = 0.1 * step;
+    list.execute(state);
+  }
+  const std::string timing = list.timing();
+  EXPECT_THAT(timing, testing::MatchesRegex("over [0-9.]+ s, back [0-9.]+ s"));
+  double over = 0, back = 0;
+  ASSERT_EQ(std::sscanf(timing.c_str(), "over %lf s, back %lf s", &over, &back), 2);
+  EXPECT_GE(over, 0.0);
+  EXPECT_NEAR(list.seconds(), over + back, 2e-3);  // each printed to a millisecond
+  EXPECT_EQ(FunctionObjectList(nullptr, c.context()).timing(), "");
 }
 
 TEST(MassInRegion, BadInputIsRefusedWithWhatWasExpected) {

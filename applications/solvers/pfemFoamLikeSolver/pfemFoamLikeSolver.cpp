@@ -218,6 +218,10 @@ int main(int argc, char** argv) {
     statistics.addOutputSeconds(output.finish());
     statistics.printSummary(state, control.timePrecision, audit, volumeCorrection,
                             output.writingSeconds());
+    if (functions.size() > 0)
+      std::printf("  function objects %.3f s (%.2f%% of the wall time, within `other`): %s\n",
+                  functions.seconds(), 100.0 * functions.seconds() / wall.seconds(),
+                  functions.timing().c_str());
     return 0;
   });
 }
