@@ -223,6 +223,8 @@ double triangleViscosity(const CaseState& state, const TransportProperties& tran
   const Triangle& t = state.triangles[triangle];
   // As the step solver's element: the pressure is the mean over the triangle's nodes, and
   // the element takes the stress of its particles' majority law (materials/ElementMaterial).
+  // (The solver's laws saw the start of the step's pressure, StepSettings::lawPressure; a
+  // time folder holds the end's: the two differ by one step's change.)
   double pressure = 0;
   for (int v : t) pressure += nodes.p[v];
   pressure /= 3;

@@ -87,6 +87,7 @@ struct PfemStepSolver::Impl {
   const std::vector<Vector>* oldVelocity = nullptr;
   std::vector<Vector> startVelocity;  // the nodes' u^n and p^n at the start of this step
   std::vector<double> startPressure;
+  bool pressureSolved = false;  // whether startPressure is a solved one (setPressureSolved)
   double lastDt = 0.0;
 
   // Per step (kept to avoid allocation).
@@ -200,16 +201,18 @@ struct PfemStepSolver::Impl {
 
   // The element's strain rate, spin, pressure and area at the iterate y on the
   // configuration `positions` (x^n + dt u(y)); false when the element is inverted there (the
-  // assembly then reports it).
+  // assembly then reports it). The pressure is the one the laws see (StepSettings::
+  // lawPressure): the mean of the nodes' at the start of the step, or at the iterate.
   bool elementState(const Triangle& t, const Eigen::VectorXd& y, Tensor& strainRate, double& spin,
                     double& pressure, double& area) const {
     fem::ElementPositions x;
     fem::ElementVelocities v;
+    const bool fromIterate = settings.lawPressure == LawPressure::iterate || !pressureSolved;
     pressure = 0.0;
     for (int a = 0; a < fem::nodesPerElement; ++a) {
       x[a] = positions[t[a]];
       v[a] = velocityOf(y, t[a]);
-      pressure += pressureOf(y, t[a]);
+      pressure += fromIterate ? pressureOf(y, t[a]) : startPressure[t[a]];
     }
     pressure /= fem::nodesPerElement;
     fem::ElementGeometry geometry;
@@ -540,6 +543,8 @@ PfemStepSolver::PfemStepSolver(const StepSettings& settings, const TransportProp
 
 PfemStepSolver::~PfemStepSolver() = default;
 
+void PfemStepSolver::setPressureSolved(bool solved) { impl_->pressureSolved = solved; }
+
 const StepSettings& PfemStepSolver::settings() const { return impl_->settings; }
 
 void PfemStepSolver::startAfresh() {
@@ -681,6 +686,7 @@ StepReport PfemStepSolver::solve(Nodes& nodes, const std::vector<Triangle>& tria
     }
     m.commitHistory(nodes, triangles, dt, m.iterate);
     m.recordHistory(nodes, dt);
+    m.pressureSolved = true;
   }
   report.assemblySeconds = m.assemblySeconds;
   report.linearSolveSeconds = m.linearSeconds;

@@ -74,6 +74,13 @@ class PfemStepSolver {
   // folder then repeats the straight run that called this after writing the folder.
   void startAfresh();
 
+  // Whether nodes.p at the next solve() is a solved pressure (a step's, or that of a time
+  // folder the solver wrote), which the laws then take as the start of the step's
+  // (StepSettings::lawPressure); false (the default) at a run's first step from the
+  // mesher's p = 0, where a frictional law would see no strength: that step's laws take
+  // the iterate's. Each successful solve() sets it.
+  void setPressureSolved(bool solved);
+
   const StepSettings& settings() const;
 
  private:

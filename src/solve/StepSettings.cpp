@@ -23,7 +23,8 @@ std::string choice(const Dictionary& dict, const std::string& key, const std::st
 StepSettings StepSettings::read(const Dictionary& pfemSolution) {
   StepSettings s;
   if (const Dictionary* d = pfemSolution.findDict("nonlinear")) {
-    d->checkKeys({"solver", "tolerance", "maxIterations", "andersonDepth", "refactorize"});
+    d->checkKeys(
+        {"solver", "tolerance", "maxIterations", "andersonDepth", "refactorize", "lawPressure"});
     s.nonlinearSolver = choice(*d, "solver", "anderson", {"fixedPoint", "anderson"}) == "fixedPoint"
                             ? NonlinearSolverType::fixedPoint
                             : NonlinearSolverType::anderson;
@@ -45,6 +46,10 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
     s.refactorize = when == "everyIteration" ? Refactorization::everyIteration
                     : when == "everyStep"    ? Refactorization::everyStep
                                              : Refactorization::whenSlow;
+    s.lawPressure =
+        choice(*d, "lawPressure", "startOfStep", {"startOfStep", "iterate"}) == "iterate"
+            ? LawPressure::iterate
+            : LawPressure::startOfStep;
   }
   if (const Dictionary* d = pfemSolution.findDict("stabilization")) {
     d->checkKeys({"tauFactor", "includeInertia"});

@@ -9,6 +9,7 @@
 //       maxIterations  20;
 //       andersonDepth  3;
 //       refactorize    whenSlow;  // everyIteration | everyStep | whenSlow (see below)
+//       lawPressure    startOfStep; // startOfStep | iterate (see below)
 //   }
 //   linear        { solver ldlt; }   // ldlt | mumps | klu | umfpack | sparseLU; default: ldlt
 //                 // when the system is symmetric (includeInertia no, divergenceAt end),
@@ -40,6 +41,16 @@
 // a scene factorizes at the first iterate of each step, again within the step when an update
 // shrinks by less than the factor 0.3, and at every iterate in the retry of a failed step: on
 // a steady layer (the films) that halves the wall time (benchmarks/landslide/README.md).
+//
+// lawPressure: the pressure a pressure-dependent law (BinghamMohrCoulomb's yield stress
+// c + p tan(phi)) sees within a step: the element's at the start of the step (the last
+// converged one), or the iterate's. With the iterate's, the viscosity eta ~ n p tan(phi) of
+// a plug and the pressure its viscous stress needs feed each other within the step, and
+// where the flow is forced (a fast slide running into a pinned corner) the step has no
+// solution once that loop gains more than 1: lituyaBay at 11.3 m stopped at t = 2.2 s with
+// 6e10 Pa in the ramp-bed corner, failing at every dt down to minDeltaT. From the start of
+// the step the loop is broken within the step; across steps the pressure stays that of the
+// flow (doc/theory.md, "The viscosity in the fixed-point map").
 #include "io/Dictionary.hpp"
 #include "solve/LinearSolver.hpp"
 
@@ -47,6 +58,7 @@ namespace pfem {
 
 enum class NonlinearSolverType { fixedPoint, anderson };
 enum class Refactorization { everyIteration, everyStep, whenSlow };
+enum class LawPressure { startOfStep, iterate };
 
 struct StepSettings {
   NonlinearSolverType nonlinearSolver = NonlinearSolverType::anderson;
@@ -57,6 +69,7 @@ struct StepSettings {
   // Whether pfemSolution gave `refactorize`: a scene with a state-dependent viscosity then
   // follows it, and otherwise refactorizes at every iteration (see above).
   bool refactorizeGiven = false;
+  LawPressure lawPressure = LawPressure::startOfStep;
   // The fastest on damBreak-sized systems, as accurate as the others, and KLU where a
   // matrix would need pivoting (benchmarks/linearSolvers/README.md).
   LinearSolverType linearSolver = LinearSolverType::ldlt;

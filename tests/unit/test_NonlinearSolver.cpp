@@ -522,6 +522,8 @@ TEST(StepSettings, DefaultsAndValues) {
   EXPECT_EQ(defaults.andersonDepth, 3);
   EXPECT_EQ(defaults.refactorize, Refactorization::whenSlow);
   EXPECT_FALSE(defaults.refactorizeGiven);
+  EXPECT_EQ(defaults.lawPressure, LawPressure::startOfStep);
+  EXPECT_EQ(readSettings("nonlinear { lawPressure iterate; }").lawPressure, LawPressure::iterate);
   EXPECT_TRUE(readSettings("nonlinear { refactorize whenSlow; }").refactorizeGiven);
   EXPECT_EQ(defaults.linearSolver, LinearSolverType::ldlt);
   EXPECT_EQ(readSettings("linear { solver mumps; }").linearSolver, LinearSolverType::mumps);
@@ -556,6 +558,8 @@ TEST(StepSettings, BadInputNamesTheKey) {
   expectInputError("nonlinear { solver newton; }", "nonlinear/solver", "fixedPoint, anderson");
   expectInputError("nonlinear { solver andersen; }", "nonlinear/solver", "did you mean 'anderson'");
   expectInputError("nonlinear { refactorize sometimes; }", "nonlinear/refactorize", "whenSlow");
+  expectInputError("nonlinear { lawPressure iterates; }", "nonlinear/lawPressure",
+                   "did you mean 'iterate'");
   expectInputError("linear { solver umfpak; }", "linear/solver", "did you mean 'umfpack'");
   expectInputError("linear { solver klu; ordering amd; }", "linear/ordering", "");
   expectInputError("linear { solver ldlt; }\nstabilization { includeInertia yes; }",

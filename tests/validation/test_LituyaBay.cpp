@@ -84,8 +84,17 @@ TEST(LituyaBay, TheSlideEntersAtItsSpeedAndItsWaveCrossesTheBay) {
   // drift_landslide, ...).
   const auto volume = CaseRunner::table(c.dir() / "postProcessing/volume/0/volume.dat");
   ASSERT_FALSE(volume.empty());
-  const double waterDrift = CaseRunner::maxAbs(volume, 3);
-  const double slideDrift = CaseRunner::maxAbs(volume, 4);
+  // The drift the mesh makes, with what left the domain (removed, counted) added back: the
+  // correction aims at V0 less what left, so that is what it answers for.
+  const auto meshDrift = [&](int v, int drift, int removed) {
+    const double V0 = volume.front()[v] / (1 + volume.front()[drift]);
+    double largest = 0;
+    for (const auto& row : volume)
+      largest = std::max(largest, std::abs((row[v] + row[removed]) / V0 - 1));
+    return largest;
+  };
+  const double waterDrift = meshDrift(1, 3, 5), slideDrift = meshDrift(2, 4, 6);
+  const double waterLeft = volume.back()[5] / (volume.front()[1] / (1 + volume.front()[3]));
 
   // Particles that leave the domain box (spray, water off the crest's end) are removed and
   // counted: the summary's count, and h^2 each in volume.dat's removed columns.
@@ -100,9 +109,10 @@ TEST(LituyaBay, TheSlideEntersAtItsSpeedAndItsWaveCrossesTheBay) {
   std::printf("particles left the domain %ld (%.0f m2 removed)\n", left, removedVolume);
   std::printf(
       "slide speed over 0.5 s %.1f m/s; wave at 600 m %.0f m, at 885 m %.0f m; run-up %.0f m; "
-      "deepest particle %.2f m inside the walls; largest volume drift water %.2f%%, landslide "
-      "%.2f%%\n",
+      "deepest particle %.2f m inside the walls; largest volume drift (what left added back) "
+      "water %.2f%%, landslide %.2f%%\n",
       speed, at600, at885, highestRunup, deepest, 100 * waterDrift, 100 * slideDrift);
+  std::printf("water that left the domain %.2f%% of V0\n", 100 * waterLeft);
   EXPECT_NEAR(speed, 110, 8);
   // Fritz: more than 200 m at 600 m, 152 m at 885 m. At 32 m (four particles in the depth)
   // only the crossing is asked for: a wave many times the still water's depth at both.
@@ -112,13 +122,41 @@ TEST(LituyaBay, TheSlideEntersAtItsSpeedAndItsWaveCrossesTheBay) {
   // The wall guard keeps particles 0.15 h = 4.8 m off the walls: none may be behind one.
   EXPECT_GT(deepest, 0);
   EXPECT_TRUE(finite);
-  // The case runs with the volume correction, so these are what it leaves: water loses what
-  // leaves the domain as spray (which the correction does not replace) and what the alpha
-  // shape's bridging of the cavity adds or takes faster than the correction's relaxation
-  // (3.3% here, 2.75% in the tutorial at 16 m); the slide keeps its volume (2.7% here,
-  // 0.48% at 16 m; without the correction +15% here and +16% at 16 m, from the particles
-  // inserted along its interface). The bounds catch a correction that does not act, a body
-  // that loses its particles or a mesh that swallows the bay, not percents.
+  // The case runs with the volume correction, so these are what it leaves: what the alpha
+  // shape's bridging of the cavity adds or takes faster than the correction's relaxation;
+  // the slide keeps its volume (without the correction +15% here and +16% at 16 m, from the
+  // particles inserted along its interface). The water that overtops the crest and falls
+  // off its end, and spray, leave the domain (counted above; the correction does not
+  // replace them): 0.7% of the water here; not more than a quarter. The bounds catch a
+  // correction that does not act, a body that loses its particles or a mesh that swallows
+  // the bay, not percents.
   EXPECT_LT(waterDrift, 0.06);
   EXPECT_LT(slideDrift, 0.06);
+  EXPECT_LT(waterLeft, 0.25);
+}
+
+// The slide at 11.3 m through the ramp-bed corner, where its fast bottom row runs from the
+// freeSlip ramp into the noSlip bed (t = 2-2.5 s). With the laws taking the iterate's
+// pressure (`nonlinear { lawPressure iterate; }`) this run stopped at t = 2.226 s: the
+// plug's viscosity n p tan(phi) and the pressure its stress needs fed each other within the
+// step, the corner reached 6e10 Pa and every step down to minDeltaT failed. With the start
+// of the step's (the default) it passes. The slide's pressure is then bounded by what the
+// flow makes, not by that loop: at the written times up to 2.5 s at most 8.6e7 Pa (at the
+// impact, rho v^2 of the slide at 110 m/s is 2e7 Pa, an incompressible impact's transient
+// several times that; near the pinned corner a few 1e7); 2e8 Pa catches the runaway.
+TEST(LituyaBay, TheSlidePassesTheRampBedCornerAt11m) {
+  CaseRunner c("lituyaBay", "-corner");
+  c.setEntry("system/blockPfemMeshDict", "spacing", "11.3");
+  c.setEntry("system/controlDict", "endTime", "2.6");
+  ASSERT_EQ(c.run("blockPfemMesh").exitStatus, 0);
+  const auto solver = c.run("pfemFoamLikeSolver");
+  ASSERT_EQ(solver.exitStatus, 0) << solver.output;
+  double highest = 0;
+  for (const auto& folder : listTimeFolders(c.dir())) {
+    const CaseState state = readTimeFolder(folder.path);
+    for (std::size_t n = 0; n < state.nodes.size(); ++n)
+      if (state.nodes.material[n] == 1) highest = std::max(highest, std::abs(state.nodes.p[n]));
+  }
+  std::printf("largest |p| in the slide at the written times up to 2.6 s: %.3g Pa\n", highest);
+  EXPECT_LT(highest, 2e8);
 }

@@ -141,6 +141,7 @@ int main(int argc, char** argv) {
 
     // The objects of the loop; those with restart state take it from the start folder.
     PfemStepSolver stepSolver(stepSettings, transport, walls);
+    stepSolver.setPressureSolved(state.timeIndex > 0);  // a folder the solver wrote
     Remesher remesher(controls.remeshing, upwards(bodyForce.gravity()));
     remesher.restore(state);
     ParticleMotion motion(state, controls.wallClearance, controls.domain);
