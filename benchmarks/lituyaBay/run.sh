@@ -21,7 +21,7 @@ Usage: benchmarks/lituyaBay/run.sh [-quick] [-keep] [-spacings "S1 S2 ..."] [-he
 
   -quick     spacings 32 and 22.6 m only (about a minute); results into the temporary folder
   -keep      keep the temporary case folders (their path is printed)
-  -spacings  the particle spacings [m] to run, coarsest first (default "22.6 16 11.3")
+  -spacings  the particle spacings [m] to run, coarsest first (default "16 11.3 8")
   -help      print this and exit
 
 Applications from \${PFEM_BIN_DIR:-<repo>/build/bin} (now: $bin).
@@ -30,7 +30,7 @@ USAGE
 
 quick=no
 keep=no
-spacings=(22.6 16 11.3)
+spacings=(16 11.3 8)
 while (($#)); do
   case "$1" in
     -quick | --quick) quick=yes; spacings=(32 22.6) ;;

@@ -80,8 +80,14 @@ slide = (s["material"] == 1) & (s["isolated"] == 0)
 depth_normal = s["x"][slide] @ ramp_normal  # distance from the ramp's line
 along = s["x"][slide] @ ramp_down
 still_up = s["x"][slide][:, 1] > 0  # the part of the slide still above the water
-print(f"impact (t = {float(impact_name):g} s): the slide's centre of mass moves at "
-      f"{np.interp(float(impact_name), speed_t, speed):.1f} m/s (t = 0: the imposed 110 m/s), "
+# The mean speed since t = 0: the centroid of the meshed area jumps a little at each remesh
+# (elements appear and go at the slide's edges), so a difference over one step is noisy.
+t_impact = float(impact_name)
+mean_speed = (np.linalg.norm(np.array([np.interp(t_impact, centre[:, 0], centre[:, k])
+                                       for k in (1, 2)]) - centre[0, 1:])
+              / (t_impact - centre[0, 0]))
+print(f"impact (t = {t_impact:g} s): the slide's centre of mass moved at "
+      f"{mean_speed:.1f} m/s on average since t = {centre[0, 0]:g} s (t = 0: the imposed 110 m/s), "
       f"the slide is {depth_normal.max():.0f} m thick normal to the ramp and "
       f"{along.max() - along.min():.0f} m long along it; "
       f"{still_up.mean() * 100:.0f}% of its particles are still above the water")
