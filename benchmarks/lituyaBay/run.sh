@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Lituya Bay benchmark (issue 11, item 4): tutorials/lituyaBay at three particle spacings
-# (default 22.6, 16 and 11.3 m; each a factor sqrt(2) finer), to t = 45 s, one run at a time
+# (default 16, 11.3 and 8 m; each a factor sqrt(2) finer), to t = 45 s, one run at a time
 # (the machine is shared). For each: particles, steps, retries, nonlinear iterations per
 # step, remeshes, particles that left the domain, the solver's wall time and its split, and
 # the reported quantities of plotLituyaBay.py (the wave at the 600 m and 885 m gauges, the
