@@ -2,6 +2,7 @@
 
 #include <amd.h>
 #include <cholmod.h>
+#include <dlfcn.h>
 #include <dmumps_c.h>
 #include <klu.h>
 #include <umfpack.h>
@@ -571,6 +572,47 @@ class MumpsSolver final : public LinearSolver {
   KluFallback fallback_;
 };
 
+std::unique_ptr<LinearSolver> makeUntimedLinearSolver(LinearSolverType type);
+
+// `small` below `mumpsFrom` unknowns, mumps from there on, chosen at each analysis (each made
+// on first use, so that a scene that stays small never starts MUMPS).
+class SizeSwitchedSolver final : public LinearSolver {
+ public:
+  SizeSwitchedSolver(LinearSolverType small, int mumpsFrom)
+      : smallType_(small), mumpsFrom_(mumpsFrom) {}
+  void analyzePattern(const SparseMatrix& matrix) override {
+    const bool large = matrix.rows() >= mumpsFrom_;
+    auto& solver = large ? large_ : small_;
+    if (!solver)
+      solver = large ? std::make_unique<MumpsSolver>(MumpsOptions{})
+                     : makeUntimedLinearSolver(smallType_);
+    active_ = solver.get();
+    active_->analyzePattern(matrix);
+  }
+  bool factorize(const SparseMatrix& matrix) override {
+    const bool ok = active().factorize(matrix);
+    failure_ = active().failure();
+    return ok;
+  }
+  void solve(Eigen::Ref<const Eigen::VectorXd> b, Eigen::VectorXd& x) override {
+    active().solve(b, x);
+  }
+  LinearSolverType type() const override { return active_ ? active_->type() : smallType_; }
+  long fallbacks() const override {
+    return (small_ ? small_->fallbacks() : 0) + (large_ ? large_->fallbacks() : 0);
+  }
+
+ private:
+  LinearSolver& active() {
+    if (!active_) throw std::logic_error("LinearSolver: factorize or solve before analyzePattern");
+    return *active_;
+  }
+  LinearSolverType smallType_;
+  int mumpsFrom_;
+  std::unique_ptr<LinearSolver> small_, large_;
+  LinearSolver* active_ = nullptr;
+};
+
 // The process's totals behind linearSolverTimes(). The step solver calls its linear solver
 // from one thread; the sums are atomic only so that a solver used elsewhere (a second run in
 // one process, a test) cannot make them torn.
@@ -659,6 +701,24 @@ std::vector<std::string> linearSolverNames() {
 std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type) {
   keepFreedMemoryForReuse();
   return std::make_unique<TimedSolver>(makeUntimedLinearSolver(type));
+}
+
+std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverChoice& choice) {
+  if (choice.mumpsFromUnknowns <= 0) return makeLinearSolver(choice.type);
+  keepFreedMemoryForReuse();
+  return std::make_unique<TimedSolver>(
+      std::make_unique<SizeSwitchedSolver>(choice.type, choice.mumpsFromUnknowns));
+}
+
+std::string linearSolverDescription(const LinearSolverChoice& choice) {
+  const std::string name(linearSolverName(choice.type));
+  if (choice.mumpsFromUnknowns <= 0) return name;
+  return "mumps from " + std::to_string(choice.mumpsFromUnknowns) + " unknowns, " + name + " below";
+}
+
+bool openBlasLoaded() {
+  // OpenBLAS's own entry point, in the global scope when libblas.so.3 is OpenBLAS's.
+  return dlsym(RTLD_DEFAULT, "openblas_get_config") != nullptr;
 }
 
 std::unique_ptr<LinearSolver> makeMumpsSolver(const MumpsOptions& options) {

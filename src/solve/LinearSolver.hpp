@@ -56,6 +56,25 @@ class LinearSolver {
 // solve" into analysis, factorization and solves without the step solver reporting them.
 std::unique_ptr<LinearSolver> makeLinearSolver(LinearSolverType type);
 
+// What a step solver factorizes with: `type`, or, when mumpsFromUnknowns > 0, `type` for
+// systems of fewer unknowns and mumps from that many on, chosen again at each
+// analyzePattern (once per mesh, so a run restarted from a time folder chooses as the
+// straight run did). `reason` is the one line the solver's log prints about it.
+struct LinearSolverChoice {
+  LinearSolverType type = LinearSolverType::ldlt;
+  int mumpsFromUnknowns = 0;
+  std::string reason;
+};
+// Timed as makeLinearSolver's; type() is the solver of the pattern analysed last.
+std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverChoice& choice);
+// "mumps from N unknowns, ldlt below" or the type's name.
+std::string linearSolverDescription(const LinearSolverChoice& choice);
+
+// Whether the process's BLAS (libblas.so.3, which MUMPS calls) is OpenBLAS, as Debian's
+// alternatives select it (libopenblas0-serial installed), rather than the reference BLAS,
+// with which MUMPS is slower than ldlt (benchmarks/scaling/README.md).
+bool openBlasLoaded();
+
 // MUMPS's controls, for the benchmark of its orderings, pivoting and scaling
 // (benchmarks/linearSolvers); makeLinearSolver(LinearSolverType::mumps) uses the defaults.
 struct MumpsOptions {

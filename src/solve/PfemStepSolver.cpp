@@ -44,6 +44,7 @@ struct PfemStepSolver::Impl {
   StepSettings settings;
   MaterialLaws laws;
   fem::WallConditions wallConditions;
+  LinearSolverChoice linearChoice;  // by the settings and the laws (chooseLinearSolver)
   std::unique_ptr<LinearSolver> linearSolver;
   // settings.refactorize, or everyIteration in a scene with a state-dependent viscosity
   // that did not ask for another (StepSettings.hpp).
@@ -100,7 +101,8 @@ struct PfemStepSolver::Impl {
       : settings(s),
         laws(transport),
         wallConditions(walls),
-        linearSolver(makeLinearSolver(s.linearSolver)),
+        linearChoice(chooseLinearSolver(s, laws.anyNonlinear(), openBlasLoaded())),
+        linearSolver(makeLinearSolver(linearChoice)),
         refactorize(s.refactorizeGiven || !laws.anyNonlinear() ? s.refactorize
                                                                : Refactorization::everyIteration) {}
 
@@ -541,6 +543,8 @@ PfemStepSolver::PfemStepSolver(const StepSettings& settings, const TransportProp
 PfemStepSolver::~PfemStepSolver() = default;
 
 const StepSettings& PfemStepSolver::settings() const { return impl_->settings; }
+
+const LinearSolverChoice& PfemStepSolver::linearSolverChoice() const { return impl_->linearChoice; }
 
 void PfemStepSolver::startAfresh() {
   Impl& m = *impl_;

@@ -75,6 +75,8 @@ class PfemStepSolver {
   void startAfresh();
 
   const StepSettings& settings() const;
+  // The linear solver chosen for the settings and this scene's laws, and why.
+  const LinearSolverChoice& linearSolverChoice() const;
 
  private:
   struct Impl;

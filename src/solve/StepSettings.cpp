@@ -71,6 +71,7 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
   if (!named) {
     s.linearSolver = s.symmetricSystem() ? LinearSolverType::ldlt : LinearSolverType::klu;
   } else {
+    s.linearSolverGiven = true;
     const std::string name = choice(*linear, "solver", "ldlt", linearSolverNames());
     s.linearSolver = *linearSolverFromName(name);
     const bool readsUpperTriangle =
@@ -81,6 +82,38 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
                    "and continuity { divergenceAt end; }; use klu (or umfpack, sparseLU) here");
   }
   return s;
+}
+
+const int mumpsDefaultFromUnknowns = 12000;
+
+LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDependentViscosity,
+                                      bool openBlas) {
+  LinearSolverChoice c;
+  c.type = settings.linearSolver;
+  const std::string name(linearSolverName(c.type));
+  if (settings.linearSolverGiven) {
+    c.reason = "system/pfemSolution's linear { solver " + name + "; }";
+  } else if (!settings.symmetricSystem()) {
+    c.reason =
+        "the default for the unsymmetric system (includeInertia yes or divergenceAt midpoint)";
+  } else if (!stateDependentViscosity) {
+    c.reason = "the default for constant viscosities";
+  } else if (settings.refactorizeGiven && settings.refactorize != Refactorization::everyIteration) {
+    c.reason =
+        "the default for a state-dependent viscosity with refactorize " +
+        std::string(settings.refactorize == Refactorization::whenSlow ? "whenSlow" : "everyStep") +
+        " (several solves per factorization)";
+  } else if (!openBlas) {
+    c.reason =
+        "the default for a state-dependent viscosity without OpenBLAS (mumps would be slower "
+        "with the reference BLAS; install libopenblas0-serial)";
+  } else {
+    c.mumpsFromUnknowns = mumpsDefaultFromUnknowns;
+    c.reason =
+        "the default for a state-dependent viscosity with OpenBLAS (a factorization per "
+        "iteration)";
+  }
+  return c;
 }
 
 }  // namespace pfem

@@ -10,9 +10,12 @@
 //       andersonDepth  3;
 //       refactorize    whenSlow;  // everyIteration | everyStep | whenSlow (see below)
 //   }
-//   linear        { solver ldlt; }   // ldlt | mumps | klu | umfpack | sparseLU; default: ldlt
-//                 // when the system is symmetric (includeInertia no, divergenceAt end),
-//                 // else klu (benchmarks/linearSolvers/README.md)
+//   linear        { solver ldlt; }   // ldlt | mumps | klu | umfpack | sparseLU; default:
+//                 // when the system is symmetric (includeInertia no, divergenceAt end), ldlt,
+//                 // and in a scene with a state-dependent viscosity factorized at every
+//                 // iteration, with OpenBLAS, mumps for systems from 12000 unknowns
+//                 // (chooseLinearSolver); else klu
+//                 // (benchmarks/linearSolvers/README.md)
 //   stabilization { tauFactor 1; includeInertia no; }
 //                 // includeInertia yes adds rho (u - u^n)/dt to the PSPG residual: the
 //                 // consistent form, but the matrix is then unsymmetric (LU instead of
@@ -60,6 +63,9 @@ struct StepSettings {
   // The fastest on damBreak-sized systems, as accurate as the others, and KLU where a
   // matrix would need pivoting (benchmarks/linearSolvers/README.md).
   LinearSolverType linearSolver = LinearSolverType::ldlt;
+  // Whether pfemSolution gave `linear { solver ...; }`: otherwise the scene's laws choose
+  // (chooseLinearSolver).
+  bool linearSolverGiven = false;
   double tauFactor = 1.0;
   bool includeInertia = false;
   bool midpointDivergence = false;
@@ -71,5 +77,22 @@ struct StepSettings {
   // pfemSolution (checkKeys on those only). InputError, with the key path, on a bad value.
   static StepSettings read(const Dictionary& pfemSolution);
 };
+
+// From this many unknowns a scene with a state-dependent viscosity factorizes with mumps by
+// default: it refactorizes at every nonlinear iteration, one solve per factorization, and
+// MUMPS's dense fronts on OpenBLAS factorize such systems about twice as fast as ldlt, while
+// below ~10^4 unknowns (a few thousand nodes) its overhead per call makes it slower
+// (benchmarks/scaling/README.md, "MUMPS by default").
+extern const int mumpsDefaultFromUnknowns;  // StepSettings.cpp
+
+// The linear solver of a step solver: the one pfemSolution names; else klu for the
+// unsymmetric system; else, with a state-dependent viscosity factorized at every iteration
+// (no `refactorize`, or everyIteration) and OpenBLAS, mumps from mumpsDefaultFromUnknowns
+// with ldlt below; else ldlt. Water (constant viscosities, refactorize whenSlow) keeps ldlt:
+// it solves several times per factorization, and MUMPS's solves cost twice ldlt's; so does a
+// layer that asks for whenSlow or everyStep. With the reference BLAS MUMPS is slower than
+// ldlt at every measured size. The reason says which rule chose.
+LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDependentViscosity,
+                                      bool openBlas);
 
 }  // namespace pfem

@@ -287,6 +287,29 @@ TEST(LinearSolver, TimesEachCallForTheSummary) {
   }
 }
 
+// The default of a scene with a state-dependent viscosity: ldlt below the switch, mumps from
+// it, chosen per analysed pattern; both solve the system.
+TEST(LinearSolver, ASizeSwitchedChoiceTakesMumpsFromItsSize) {
+  SaddleSystem s(0.2);
+  s.assemble(1e-3, false);
+  const SparseMatrix& A = s.assembler.matrix();
+  const int n = static_cast<int>(A.rows());
+  for (const auto& [switchAt, expected] :
+       {std::pair{n, LinearSolverType::mumps}, std::pair{n + 1, LinearSolverType::ldlt}}) {
+    const LinearSolverChoice choice{LinearSolverType::ldlt, switchAt, ""};
+    auto solver = makeLinearSolver(choice);
+    solver->analyzePattern(A);
+    EXPECT_EQ(solver->type(), expected);
+    ASSERT_TRUE(solver->factorize(A)) << solver->failure();
+    Eigen::VectorXd x;
+    solver->solve(A * manufactured(s), x);
+    EXPECT_LT(s.blockError(x, manufactured(s)), 1e-10);
+  }
+  EXPECT_EQ(linearSolverDescription({LinearSolverType::ldlt, 12000, ""}),
+            "mumps from 12000 unknowns, ldlt below");
+  EXPECT_EQ(linearSolverDescription({LinearSolverType::klu, 0, ""}), "klu");
+}
+
 TEST(LinearSolver, NamesRoundTrip) {
   for (LinearSolverType type : allTypes)
     EXPECT_EQ(linearSolverFromName(linearSolverName(type)), type);

@@ -548,6 +548,65 @@ TEST(StepSettings, DefaultsAndValues) {
   EXPECT_FALSE(s.includeInertia);
 }
 
+// With no `linear { solver ...; }`, the laws choose: a state-dependent viscosity (one
+// factorization per iteration) takes mumps for large systems when the BLAS is OpenBLAS,
+// constant viscosities (water) keep ldlt; a solver that pfemSolution names always wins.
+TEST(StepSettings, TheDefaultLinearSolverFollowsTheLaws) {
+  const StepSettings defaults = readSettings("remeshing { alpha 1.3; }");
+  EXPECT_FALSE(defaults.linearSolverGiven);
+  const LinearSolverChoice nonlinear = chooseLinearSolver(defaults, true, true);
+  EXPECT_EQ(nonlinear.type, LinearSolverType::ldlt);
+  EXPECT_EQ(nonlinear.mumpsFromUnknowns, mumpsDefaultFromUnknowns);
+  EXPECT_NE(nonlinear.reason.find("state-dependent viscosity"), std::string::npos);
+  const LinearSolverChoice water = chooseLinearSolver(defaults, false, true);
+  EXPECT_EQ(water.type, LinearSolverType::ldlt);
+  EXPECT_EQ(water.mumpsFromUnknowns, 0);
+  EXPECT_NE(water.reason.find("constant viscosities"), std::string::npos);
+  // The reference BLAS makes mumps slower than ldlt: no switch.
+  EXPECT_EQ(chooseLinearSolver(defaults, true, false).mumpsFromUnknowns, 0);
+  // Several solves per factorization (a chord iteration) favour ldlt; every iteration asked
+  // for is the default's case.
+  EXPECT_EQ(chooseLinearSolver(readSettings("nonlinear { refactorize whenSlow; }"), true, true)
+                .mumpsFromUnknowns,
+            0);
+  EXPECT_EQ(
+      chooseLinearSolver(readSettings("nonlinear { refactorize everyIteration; }"), true, true)
+          .mumpsFromUnknowns,
+      mumpsDefaultFromUnknowns);
+  for (const char* name : {"ldlt", "umfpack"}) {
+    const StepSettings given = readSettings(std::string("linear { solver ") + name + "; }");
+    EXPECT_TRUE(given.linearSolverGiven);
+    const LinearSolverChoice c = chooseLinearSolver(given, true, true);
+    EXPECT_EQ(linearSolverName(c.type), name);
+    EXPECT_EQ(c.mumpsFromUnknowns, 0);
+    EXPECT_NE(c.reason.find("linear { solver"), std::string::npos);
+  }
+  const LinearSolverChoice mumps =
+      chooseLinearSolver(readSettings("linear { solver mumps; }"), false, false);
+  EXPECT_EQ(mumps.type, LinearSolverType::mumps);
+  EXPECT_EQ(mumps.mumpsFromUnknowns, 0);
+  // The unsymmetric system: klu, whatever the laws.
+  const LinearSolverChoice inertia =
+      chooseLinearSolver(readSettings("stabilization { includeInertia yes; }"), true, true);
+  EXPECT_EQ(inertia.type, LinearSolverType::klu);
+  EXPECT_EQ(inertia.mumpsFromUnknowns, 0);
+}
+
+// The step solver asks its own laws: the stratified tank's landslide against water alone.
+TEST(PfemStepSolver, ChoosesTheLinearSolverByItsLaws) {
+  const StratifiedTank tank = stratifiedTank();
+  const TransportProperties waterOnly = water();
+  const PfemStepSolver landslide(StepSettings{}, tank.transport), pool(StepSettings{}, waterOnly);
+  EXPECT_EQ(landslide.linearSolverChoice().mumpsFromUnknowns,
+            openBlasLoaded() ? mumpsDefaultFromUnknowns : 0);
+  EXPECT_EQ(pool.linearSolverChoice().mumpsFromUnknowns, 0);
+  EXPECT_EQ(pool.linearSolverChoice().type, LinearSolverType::ldlt);
+  StepSettings given;
+  given.linearSolver = LinearSolverType::mumps;
+  given.linearSolverGiven = true;
+  EXPECT_EQ(PfemStepSolver(given, waterOnly).linearSolverChoice().type, LinearSolverType::mumps);
+}
+
 TEST(StepSettings, BadInputNamesTheKey) {
   expectInputError("nonlinear { tolerence 1e-6; }", "nonlinear/tolerence", "tolerance");
   expectInputError("nonlinear { tolerance -1e-6; }", "nonlinear/tolerance", "positive");

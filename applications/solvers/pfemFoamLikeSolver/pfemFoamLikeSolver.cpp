@@ -165,6 +165,9 @@ int main(int argc, char** argv) {
     std::printf("pfemFoamLikeSolver: case %s, start %s, end %s, %zu nodes\n",
                 fs::absolute(caseDir).lexically_normal().c_str(), startName.c_str(),
                 timeName(control.endTime, control.timePrecision).c_str(), state.nodes.size());
+    const LinearSolverChoice& linear = stepSolver.linearSolverChoice();
+    std::printf("pfemFoamLikeSolver: linear solver %s: %s\n",
+                linearSolverDescription(linear).c_str(), linear.reason.c_str());
 
     while (control.running(state.time)) {
       std::string remeshReason;
