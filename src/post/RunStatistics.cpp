@@ -93,10 +93,10 @@ void RunStatistics::printSummary(const CaseState& state, int timePrecision,
   const LinearSolverTimes linear = linearSolverTimes();
   std::printf(
       "  linear solve split %.3f s: analysis %.3f (%ld), factorization %.3f (%ld), solves "
-      "%.3f (%ld)\n",
+      "%.3f (%ld); systems up to %ld unknowns, %ld of the analyses with mumps\n",
       linear.analysisSeconds + linear.factorizationSeconds + linear.solveSeconds,
       linear.analysisSeconds, linear.analyses, linear.factorizationSeconds, linear.factorizations,
-      linear.solveSeconds, linear.solves);
+      linear.solveSeconds, linear.solves, linear.largestSystem, linear.mumpsAnalyses);
   std::printf(
       "  time folders written on a second thread in %.3f s (output above: what the steps "
       "waited for them)\n",

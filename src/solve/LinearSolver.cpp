@@ -619,6 +619,7 @@ class SizeSwitchedSolver final : public LinearSolver {
 struct TimeTotals {
   std::atomic<double> analysisSeconds{0}, factorizationSeconds{0}, solveSeconds{0};
   std::atomic<long> analyses{0}, factorizations{0}, solves{0};
+  std::atomic<long> mumpsAnalyses{0}, largestSystem{0};
 };
 TimeTotals& timeTotals() {
   static TimeTotals totals;
@@ -634,6 +635,11 @@ class TimedSolver final : public LinearSolver {
     inner_->analyzePattern(matrix);
     timeTotals().analysisSeconds += clock.seconds();
     ++timeTotals().analyses;
+    if (inner_->type() == LinearSolverType::mumps) ++timeTotals().mumpsAnalyses;
+    long largest = timeTotals().largestSystem.load();
+    while (matrix.rows() > largest &&
+           !timeTotals().largestSystem.compare_exchange_weak(largest, matrix.rows())) {
+    }
   }
   bool factorize(const SparseMatrix& matrix) override {
     const Stopwatch clock;
@@ -677,7 +683,8 @@ std::unique_ptr<LinearSolver> makeUntimedLinearSolver(LinearSolverType type) {
 LinearSolverTimes linearSolverTimes() {
   const TimeTotals& t = timeTotals();
   return {t.analysisSeconds.load(), t.factorizationSeconds.load(), t.solveSeconds.load(),
-          t.analyses.load(),        t.factorizations.load(),       t.solves.load()};
+          t.analyses.load(),        t.factorizations.load(),       t.solves.load(),
+          t.mumpsAnalyses.load(),   t.largestSystem.load()};
 }
 
 std::string_view linearSolverName(LinearSolverType type) {

@@ -97,6 +97,8 @@ std::unique_ptr<LinearSolver> makeMumpsSolver(const MumpsOptions& options);
 struct LinearSolverTimes {
   double analysisSeconds = 0, factorizationSeconds = 0, solveSeconds = 0;
   long analyses = 0, factorizations = 0, solves = 0;
+  long mumpsAnalyses = 0;  // the analyses that went to mumps (a size-switched choice's too)
+  long largestSystem = 0;  // unknowns of the largest pattern analysed
 };
 LinearSolverTimes linearSolverTimes();
 

@@ -84,7 +84,7 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
   return s;
 }
 
-const int mumpsDefaultFromUnknowns = 12000;
+const int mumpsDefaultFromUnknowns = 10000;
 
 LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDependentViscosity,
                                       bool openBlas) {

@@ -13,7 +13,7 @@
 //   linear        { solver ldlt; }   // ldlt | mumps | klu | umfpack | sparseLU; default:
 //                 // when the system is symmetric (includeInertia no, divergenceAt end), ldlt,
 //                 // and in a scene with a state-dependent viscosity factorized at every
-//                 // iteration, with OpenBLAS, mumps for systems from 12000 unknowns
+//                 // iteration, with OpenBLAS, mumps for systems from 10000 unknowns
 //                 // (chooseLinearSolver); else klu
 //                 // (benchmarks/linearSolvers/README.md)
 //   stabilization { tauFactor 1; includeInertia no; }
@@ -80,8 +80,9 @@ struct StepSettings {
 
 // From this many unknowns a scene with a state-dependent viscosity factorizes with mumps by
 // default: it refactorizes at every nonlinear iteration, one solve per factorization, and
-// MUMPS's dense fronts on OpenBLAS factorize such systems about twice as fast as ldlt, while
-// below ~10^4 unknowns (a few thousand nodes) its overhead per call makes it slower
+// MUMPS's dense fronts on OpenBLAS factorize such systems faster than ldlt from about 8000
+// unknowns (20% less CPU at 1.1e4, half at 2.4e4), while below that its smaller fronts and
+// dearer solves make it as fast or slower (8% at 6000): 10000 keeps a margin
 // (benchmarks/scaling/README.md, "MUMPS by default").
 extern const int mumpsDefaultFromUnknowns;  // StepSettings.cpp
 

@@ -305,8 +305,8 @@ TEST(LinearSolver, ASizeSwitchedChoiceTakesMumpsFromItsSize) {
     solver->solve(A * manufactured(s), x);
     EXPECT_LT(s.blockError(x, manufactured(s)), 1e-10);
   }
-  EXPECT_EQ(linearSolverDescription({LinearSolverType::ldlt, 12000, ""}),
-            "mumps from 12000 unknowns, ldlt below");
+  EXPECT_EQ(linearSolverDescription({LinearSolverType::ldlt, 10000, ""}),
+            "mumps from 10000 unknowns, ldlt below");
   EXPECT_EQ(linearSolverDescription({LinearSolverType::klu, 0, ""}), "klu");
 }
 
