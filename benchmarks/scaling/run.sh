@@ -31,13 +31,15 @@ runs=(
 
 usage() {
   cat <<USAGE
-Usage: benchmarks/scaling/run.sh [-quick] [-keep] [-runs "CASE LEVEL END;..."] [-help]
+Usage: benchmarks/scaling/run.sh [-quick] [-keep] [-runs "CASE LEVEL END;..."] [-linear SOLVER] [-help]
 
   -quick  damBreak a/16 and a/32 to 0.03 s, the landslide at 0.04 m to 0.05 s (seconds);
           results into the temporary folder
   -keep   keep the temporary case folders (their path is printed)
   -runs   the runs, separated by ';', each "damBreak N END" (spacing a/N) or
           "landslide SPACING END" (default: $(printf '%s; ' "${runs[@]}"))
+  -linear SOLVER  add linear { solver SOLVER; } to each case (default: none, the solver's
+          own default choice, which its log's second line names)
   -help   print this and exit
 
 Applications from \${PFEM_BIN_DIR:-<repo>/build/bin} (now: $bin).
@@ -46,6 +48,7 @@ USAGE
 
 quick=no
 keep=no
+linear=
 while (($#)); do
   case "$1" in
     -quick | --quick) quick=yes; runs=("damBreak 16 0.03" "damBreak 32 0.03" "landslide 0.04 0.05") ;;
@@ -53,6 +56,11 @@ while (($#)); do
     -runs | --runs)
       [[ $# -ge 2 ]] || { echo "run.sh: -runs needs a list" >&2; exit 1; }
       IFS=';' read -r -a runs <<<"$2"
+      shift
+      ;;
+    -linear | --linear)
+      [[ $# -ge 2 ]] || { echo "run.sh: -linear needs a solver name" >&2; exit 1; }
+      linear=$2
       shift
       ;;
     -help | --help | -h) usage; exit 0 ;;
@@ -111,6 +119,7 @@ for run in "${runs[@]}"; do
   setEntry "$c/system/controlDict" endTime "$endTime"
   # One time folder at the end: the writing is not what is measured.
   setEntry "$c/system/controlDict" writeInterval "$endTime"
+  [[ -z "$linear" ]] || printf 'linear { solver %s; }\n' "$linear" >>"$c/system/pfemSolution"
   "$bin/blockPfemMesh" -case "$c" >"$c/log.blockPfemMesh" 2>&1
   nodesStart=$(firstMatch "$c/log.blockPfemMesh" '^Nodes: ([0-9]+) .*')
   particles=$(firstMatch "$c/log.blockPfemMesh" '^Nodes: [0-9]+ \([0-9]+ wall nodes, ([0-9]+) particles\).*')
