@@ -91,7 +91,10 @@ LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDe
   LinearSolverChoice c;
   c.type = settings.linearSolver;
   const std::string name(linearSolverName(c.type));
-  if (settings.linearSolverGiven) {
+  // A solver set in code (a test, a benchmark) other than read()'s default counts as given.
+  const LinearSolverType readDefault =
+      settings.symmetricSystem() ? LinearSolverType::ldlt : LinearSolverType::klu;
+  if (settings.linearSolverGiven || c.type != readDefault) {
     c.reason = "system/pfemSolution's linear { solver " + name + "; }";
   } else if (!settings.symmetricSystem()) {
     c.reason =

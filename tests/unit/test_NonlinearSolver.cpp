@@ -585,6 +585,11 @@ TEST(StepSettings, TheDefaultLinearSolverFollowsTheLaws) {
       chooseLinearSolver(readSettings("linear { solver mumps; }"), false, false);
   EXPECT_EQ(mumps.type, LinearSolverType::mumps);
   EXPECT_EQ(mumps.mumpsFromUnknowns, 0);
+  // A solver set in code is kept as if pfemSolution had named it.
+  StepSettings coded;
+  coded.linearSolver = LinearSolverType::umfpack;
+  EXPECT_EQ(chooseLinearSolver(coded, true, true).type, LinearSolverType::umfpack);
+  EXPECT_EQ(chooseLinearSolver(coded, true, true).mumpsFromUnknowns, 0);
   // The unsymmetric system: klu, whatever the laws.
   const LinearSolverChoice inertia =
       chooseLinearSolver(readSettings("stabilization { includeInertia yes; }"), true, true);
