@@ -82,6 +82,8 @@ class PfemStepSolver {
   void setPressureSolved(bool solved);
 
   const StepSettings& settings() const;
+  // The linear solver chosen for the settings and this scene's laws, and why.
+  const LinearSolverChoice& linearSolverChoice() const;
 
  private:
   struct Impl;
