@@ -555,8 +555,9 @@ void PfemStepSolver::startAfresh() {
   Impl& m = *impl_;
   m.lastDt = 0.0;  // no history to extrapolate from
   // A new linear solver, analysed again: KLU, say, would otherwise refactorize with the
-  // pivots of an earlier matrix where a new solver pivots afresh.
-  m.linearSolver = makeLinearSolver(m.settings.linearSolver);
+  // pivots of an earlier matrix where a new solver pivots afresh. The same choice as at the
+  // start (chooseLinearSolver: mumps from its size on, say), not just the settings' type.
+  m.linearSolver = makeLinearSolver(m.linearChoice);
   m.needsAnalysis = true;
   m.haveFactorization = false;
   m.refactorizeNextStep = false;

@@ -614,6 +614,43 @@ TEST(PfemStepSolver, ChoosesTheLinearSolverByItsLaws) {
   EXPECT_EQ(PfemStepSolver(given, waterOnly).linearSolverChoice().type, LinearSolverType::mumps);
 }
 
+// A write starts the step solver afresh (startAfresh) with a new linear solver: it must be
+// the one the laws chose, mumps from its size on, not the settings' plain ldlt. (It was:
+// after the first write of a run the size switch was gone, so a restart from a folder,
+// which chooses again, did not repeat the straight run.) Sand at rest in a tank, 3 600
+// particles: about 11 000 unknowns, above the switch.
+TEST(PfemStepSolver, StartingAfreshKeepsTheChosenLinearSolver) {
+  if (!openBlasLoaded()) GTEST_SKIP() << "mumps is the default only with OpenBLAS";
+  LatticeTankOptions o;
+  o.columns = 60;
+  o.rows = 60;
+  o.spacing = 0.01;
+  o.tankColumns = 61;
+  o.wallRows = 61;
+  CaseState state = makeLatticeTank(o);
+  state.nodes.materialNames = {"sand"};
+  TransportProperties transport;
+  addBinghamMohrCoulomb(transport, "sand",
+                        {.density = 1379,
+                         .viscosity = 1,
+                         .frictionAngleDegrees = 35,
+                         .cohesion = 0,
+                         .regularization = 10,
+                         .shearModulus = std::nullopt});
+  PfemStepSolver solver(StepSettings{}, transport);
+  ASSERT_EQ(solver.linearSolverChoice().mumpsFromUnknowns, mumpsDefaultFromUnknowns);
+  const long before = linearSolverTimes().mumpsAnalyses;
+  const double dt = 1e-3;
+  StepReport r = solver.solve(state.nodes, state.triangles, dt, Vector(0, -g), true);
+  ASSERT_TRUE(r.converged) << r.failure;
+  ASSERT_GE(r.unknowns, mumpsDefaultFromUnknowns);
+  EXPECT_EQ(linearSolverTimes().mumpsAnalyses - before, 1);
+  solver.startAfresh();
+  r = solver.solve(state.nodes, state.triangles, dt, Vector(0, -g), false);
+  ASSERT_TRUE(r.converged) << r.failure;
+  EXPECT_EQ(linearSolverTimes().mumpsAnalyses - before, 2);
+}
+
 TEST(StepSettings, BadInputNamesTheKey) {
   expectInputError("nonlinear { tolerence 1e-6; }", "nonlinear/tolerence", "tolerance");
   expectInputError("nonlinear { tolerance -1e-6; }", "nonlinear/tolerance", "positive");
