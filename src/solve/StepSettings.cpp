@@ -89,7 +89,7 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
   return s;
 }
 
-const int mumpsDefaultFromUnknowns = 10000;
+const int mumpsDefaultFromUnknowns = 20000;
 
 LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDependentViscosity,
                                       bool openBlas) {

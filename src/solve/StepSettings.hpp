@@ -14,7 +14,7 @@
 //   linear        { solver ldlt; }   // ldlt | mumps | klu | umfpack | sparseLU; default:
 //                 // when the system is symmetric (includeInertia no, divergenceAt end), ldlt,
 //                 // and in a scene with a state-dependent viscosity factorized at every
-//                 // iteration, with OpenBLAS, mumps for systems from 10000 unknowns
+//                 // iteration, with OpenBLAS, mumps for systems from 20000 unknowns
 //                 // (chooseLinearSolver); else klu
 //                 // (benchmarks/linearSolvers/README.md)
 //   stabilization { tauFactor 1; includeInertia no; }
@@ -93,9 +93,11 @@ struct StepSettings {
 
 // From this many unknowns a scene with a state-dependent viscosity factorizes with mumps by
 // default: it refactorizes at every nonlinear iteration, one solve per factorization, and
-// MUMPS's dense fronts on OpenBLAS factorize such systems faster than ldlt from about 8000
-// unknowns (20% less CPU at 1.1e4, half at 2.4e4), while below that its smaller fronts and
-// dearer solves make it as fast or slower (8% at 6000): 10000 keeps a margin
+// MUMPS's dense fronts on OpenBLAS can factorize such systems faster than ldlt: on the
+// sliding block from about 8000 unknowns (20% less CPU at 1.1e4, half at 2.4e4), but on
+// lituyaBay at 8 m (1.1-1.9e4 unknowns, a long shallow reservoir, small fronts) its
+// factorizations were no cheaper (27.4 against 26.1 ms) and its solves 3.5 times dearer:
+// 553 s against 455-505 s. So the switch is where the block's gain is large, 2e4
 // (benchmarks/scaling/README.md, "MUMPS by default").
 extern const int mumpsDefaultFromUnknowns;  // StepSettings.cpp
 

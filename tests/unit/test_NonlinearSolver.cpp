@@ -617,16 +617,16 @@ TEST(PfemStepSolver, ChoosesTheLinearSolverByItsLaws) {
 // A write starts the step solver afresh (startAfresh) with a new linear solver: it must be
 // the one the laws chose, mumps from its size on, not the settings' plain ldlt. (It was:
 // after the first write of a run the size switch was gone, so a restart from a folder,
-// which chooses again, did not repeat the straight run.) Sand at rest in a tank, 3 600
-// particles: about 11 000 unknowns, above the switch.
+// which chooses again, did not repeat the straight run.) Sand at rest in a tank, 6 889
+// particles: about 21 000 unknowns, above the switch.
 TEST(PfemStepSolver, StartingAfreshKeepsTheChosenLinearSolver) {
   if (!openBlasLoaded()) GTEST_SKIP() << "mumps is the default only with OpenBLAS";
   LatticeTankOptions o;
-  o.columns = 60;
-  o.rows = 60;
+  o.columns = 83;
+  o.rows = 83;
   o.spacing = 0.01;
-  o.tankColumns = 61;
-  o.wallRows = 61;
+  o.tankColumns = 84;
+  o.wallRows = 84;
   CaseState state = makeLatticeTank(o);
   state.nodes.materialNames = {"sand"};
   TransportProperties transport;
