@@ -71,8 +71,14 @@ finite = lambda v: np.where(np.isfinite(v), v, np.nan)
 
 # --- The impact: the slide's speed (its centre of mass) and its thickness normal to the ramp.
 folders = time_folders()
-speed_t = 0.5 * (centre[1:, 0] + centre[:-1, 0])
-speed = np.linalg.norm(np.diff(centre[:, 1:], axis=0), axis=1) / np.diff(centre[:, 0])
+# The speed history over 0.25 s windows: the centroid of the meshed area jumps a little at
+# each remesh (elements appear and go at the slide's edges), which a one-step difference
+# turns into spikes of tens of m/s.
+window = 0.25
+speed_t = np.arange(centre[0, 0] + window / 2, centre[-1, 0] - window / 2, window / 2)
+ends = [np.array([np.interp(t, centre[:, 0], centre[:, k]) for k in (1, 2)])
+        for t in (speed_t - window / 2, speed_t + window / 2)]
+speed = np.linalg.norm(ends[1] - ends[0], axis=0) / window
 entry = [n for n in folders if 0 < float(n) <= 1.0]
 impact_name = entry[0] if entry else folders[0]
 s = read_state(impact_name)
