@@ -157,6 +157,30 @@ void addBinghamMohrCoulomb(TransportProperties& t, const std::string& name,
 
 constexpr double a = 0.05715, g = 9.81;
 
+// A lattice tank of dry sand: granularImpact's law (rho 1379, mu 1, phi 35, c 0, n = 10 s).
+struct SandTank {
+  CaseState state;
+  TransportProperties transport;
+};
+SandTank sandTank(int columns, int rows, double spacing, int tankColumns, int wallRows) {
+  LatticeTankOptions o;
+  o.columns = columns;
+  o.rows = rows;
+  o.spacing = spacing;
+  o.tankColumns = tankColumns;
+  o.wallRows = wallRows;
+  SandTank tank{makeLatticeTank(o), {}};
+  tank.state.nodes.materialNames = {"sand"};
+  addBinghamMohrCoulomb(tank.transport, "sand",
+                        {.density = 1379,
+                         .viscosity = 1,
+                         .frictionAngleDegrees = 35,
+                         .cohesion = 0,
+                         .regularization = 10,
+                         .shearModulus = std::nullopt});
+  return tank;
+}
+
 CaseState damBreakColumn() {
   LatticeTankOptions o;
   o.columns = 8;
@@ -424,32 +448,21 @@ TEST(PfemStepSolver, WaterOverALandslideAtRestKeepsTheStratifiedHydrostaticPress
 // Before the fix the steps' highest pressure grew 10-100 times per step (5.6e3, 5.3e5,
 // 1.2e7, 1.5e8 Pa, hydrostatic 1.35e3); with it, 3.4e3, 2.1e4, 2.6e4, 1.6e4 Pa: bounded (in
 // 12, 15, 18, 16 iterations; 1.6e4-2.2e4 Pa when the tangent was put along the element's full
-// D instead of the law's D - s/2 I). What remains is in the corner elements of two wall nodes,
+// D instead of the law's D - s/2 I); since the laws take the start of the step's pressure,
+// 3.4e3, 8.9e3, 1.0e4, 1.4e4 Pa in 12, 11, 9, 7). What remains is in the corner elements of
+// two wall nodes,
 // whose continuity rows the particle cannot meet (balanced by the PSPG term), and the yield stress
 // where the walls make the dilation shear the sand.
 TEST(PfemStepSolver, ADilationAskedOfAMohrCoulombPlugInACornerCostsNoViscousPressure) {
-  LatticeTankOptions o;
-  o.columns = 6;
-  o.rows = 5;
-  o.spacing = 0.02;
-  o.tankColumns = 12;
-  o.wallRows = 7;
-  CaseState state = makeLatticeTank(o);
-  state.nodes.materialNames = {"sand"};
-  TransportProperties transport;
-  addBinghamMohrCoulomb(transport, "sand",
-                        {.density = 1379,
-                         .viscosity = 1,
-                         .frictionAngleDegrees = 35,
-                         .cohesion = 0,
-                         .regularization = 10,
-                         .shearModulus = std::nullopt});
+  const int rows = 5;
+  const double spacing = 0.02;
+  auto [state, transport] = sandTank(6, rows, spacing, 12, 7);
   StepSettings settings;
   settings.maxIterations = 80;
   PfemStepSolver solver(settings, transport);
   const double s = 1.0, dt = 2e-3;
   solver.setDilationRates({s});
-  const double hydrostatic = 1379 * g * o.rows * o.spacing;
+  const double hydrostatic = 1379 * g * rows * spacing;
   double highest = 0;
   for (int step = 0; step < 4; ++step) {
     const StepReport r = solver.solve(state.nodes, state.triangles, dt, Vector(0, -g), step == 0);
@@ -621,22 +634,7 @@ TEST(PfemStepSolver, ChoosesTheLinearSolverByItsLaws) {
 // particles: about 21 000 unknowns, above the switch.
 TEST(PfemStepSolver, StartingAfreshKeepsTheChosenLinearSolver) {
   if (!openBlasLoaded()) GTEST_SKIP() << "mumps is the default only with OpenBLAS";
-  LatticeTankOptions o;
-  o.columns = 83;
-  o.rows = 83;
-  o.spacing = 0.01;
-  o.tankColumns = 84;
-  o.wallRows = 84;
-  CaseState state = makeLatticeTank(o);
-  state.nodes.materialNames = {"sand"};
-  TransportProperties transport;
-  addBinghamMohrCoulomb(transport, "sand",
-                        {.density = 1379,
-                         .viscosity = 1,
-                         .frictionAngleDegrees = 35,
-                         .cohesion = 0,
-                         .regularization = 10,
-                         .shearModulus = std::nullopt});
+  auto [state, transport] = sandTank(83, 83, 0.01, 84, 84);
   PfemStepSolver solver(StepSettings{}, transport);
   ASSERT_EQ(solver.linearSolverChoice().mumpsFromUnknowns, mumpsDefaultFromUnknowns);
   const long before = linearSolverTimes().mumpsAnalyses;
