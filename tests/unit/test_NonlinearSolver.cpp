@@ -450,9 +450,8 @@ TEST(PfemStepSolver, WaterOverALandslideAtRestKeepsTheStratifiedHydrostaticPress
 // 12, 15, 18, 16 iterations; 1.6e4-2.2e4 Pa when the tangent was put along the element's full
 // D instead of the law's D - s/2 I); since the laws take the start of the step's pressure,
 // 3.4e3, 8.9e3, 1.0e4, 1.4e4 Pa in 12, 11, 9, 7). What remains is in the corner elements of
-// two wall nodes,
-// whose continuity rows the particle cannot meet (balanced by the PSPG term), and the yield stress
-// where the walls make the dilation shear the sand.
+// two wall nodes, whose continuity rows the particle cannot meet (balanced by the PSPG term),
+// and the yield stress where the walls make the dilation shear the sand.
 TEST(PfemStepSolver, ADilationAskedOfAMohrCoulombPlugInACornerCostsNoViscousPressure) {
   const int rows = 5;
   const double spacing = 0.02;
