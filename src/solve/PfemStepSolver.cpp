@@ -46,8 +46,7 @@ struct PfemStepSolver::Impl {
   fem::WallConditions wallConditions;
   LinearSolverChoice linearChoice;  // by the settings and the laws (chooseLinearSolver)
   std::unique_ptr<LinearSolver> linearSolver;
-  // settings.refactorize, or everyIteration in a scene with a state-dependent viscosity
-  // that did not ask for another (StepSettings.hpp).
+  // StepSettings::refactorizationFor this scene's laws.
   Refactorization refactorize;
   FixedPointIteration fixedPoint;
 
@@ -104,8 +103,7 @@ struct PfemStepSolver::Impl {
         wallConditions(walls),
         linearChoice(chooseLinearSolver(s, laws.anyNonlinear(), openBlasLoaded())),
         linearSolver(makeLinearSolver(linearChoice)),
-        refactorize(s.refactorizeGiven || !laws.anyNonlinear() ? s.refactorize
-                                                               : Refactorization::everyIteration) {}
+        refactorize(s.refactorizationFor(laws.anyNonlinear())) {}
 
   void mapMaterials(const Nodes& nodes) {
     lawOfMaterial.clear();

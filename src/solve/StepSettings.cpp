@@ -106,11 +106,11 @@ LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDe
         "the default for the unsymmetric system (includeInertia yes or divergenceAt midpoint)";
   } else if (!stateDependentViscosity) {
     c.reason = "the default for constant viscosities";
-  } else if (settings.refactorizeGiven && settings.refactorize != Refactorization::everyIteration) {
-    c.reason =
-        "the default for a state-dependent viscosity with refactorize " +
-        std::string(settings.refactorize == Refactorization::whenSlow ? "whenSlow" : "everyStep") +
-        " (several solves per factorization)";
+  } else if (const Refactorization when = settings.refactorizationFor(true);
+             when != Refactorization::everyIteration) {
+    c.reason = "the default for a state-dependent viscosity with refactorize " +
+               std::string(when == Refactorization::whenSlow ? "whenSlow" : "everyStep") +
+               " (several solves per factorization)";
   } else if (!openBlas) {
     c.reason =
         "the default for a state-dependent viscosity without OpenBLAS (mumps would be slower "

@@ -86,6 +86,13 @@ struct StepSettings {
   // Whether the step matrix is symmetric (what the ldlt solver needs).
   bool symmetricSystem() const { return !includeInertia && !midpointDivergence; }
 
+  // When a scene refactorizes: `refactorize`, or everyIteration in a scene with a
+  // state-dependent viscosity that did not give the key (see above).
+  Refactorization refactorizationFor(bool stateDependentViscosity) const {
+    return refactorizeGiven || !stateDependentViscosity ? refactorize
+                                                        : Refactorization::everyIteration;
+  }
+
   // Reads the `nonlinear`, `linear`, `stabilization` and `continuity` sub-dictionaries of
   // pfemSolution (checkKeys on those only). InputError, with the key path, on a bad value.
   static StepSettings read(const Dictionary& pfemSolution);
