@@ -86,15 +86,18 @@ TEST(LituyaBay, TheSlideEntersAtItsSpeedAndItsWaveCrossesTheBay) {
   ASSERT_FALSE(volume.empty());
   // The drift the mesh makes, with what left the domain (removed, counted) added back: the
   // correction aims at V0 less what left, so that is what it answers for.
+  const auto initial = [&](int v, int drift) {
+    return volume.front()[v] / (1 + volume.front()[drift]);
+  };
   const auto meshDrift = [&](int v, int drift, int removed) {
-    const double V0 = volume.front()[v] / (1 + volume.front()[drift]);
+    const double V0 = initial(v, drift);
     double largest = 0;
     for (const auto& row : volume)
       largest = std::max(largest, std::abs((row[v] + row[removed]) / V0 - 1));
     return largest;
   };
   const double waterDrift = meshDrift(1, 3, 5), slideDrift = meshDrift(2, 4, 6);
-  const double waterLeft = volume.back()[5] / (volume.front()[1] / (1 + volume.front()[3]));
+  const double waterLeft = volume.back()[5] / initial(1, 3);
 
   // Particles that leave the domain box (spray, water off the crest's end) are removed and
   // counted: the summary's count, and h^2 each in volume.dat's removed columns.
