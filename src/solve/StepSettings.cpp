@@ -90,6 +90,7 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
 }
 
 const int mumpsDefaultFromUnknowns = 20000;
+const int mumpsChordDefaultFromUnknowns = 30000;
 
 LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDependentViscosity,
                                       bool openBlas) {
@@ -99,27 +100,28 @@ LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDe
   // A solver set in code (a test, a benchmark) other than read()'s default counts as given.
   const LinearSolverType readDefault =
       settings.symmetricSystem() ? LinearSolverType::ldlt : LinearSolverType::klu;
+  const Refactorization when = settings.refactorizationFor(stateDependentViscosity);
+  const std::string scene =
+      stateDependentViscosity ? "a state-dependent viscosity" : "constant viscosities";
+  const std::string perFactorization =
+      when == Refactorization::everyIteration
+          ? " (a factorization per iteration)"
+          : " (refactorize " +
+                std::string(when == Refactorization::whenSlow ? "whenSlow" : "everyStep") +
+                ": several solves per factorization)";
   if (settings.linearSolverGiven || c.type != readDefault) {
     c.reason = "system/pfemSolution's linear { solver " + name + "; }";
   } else if (!settings.symmetricSystem()) {
     c.reason =
         "the default for the unsymmetric system (includeInertia yes or divergenceAt midpoint)";
-  } else if (!stateDependentViscosity) {
-    c.reason = "the default for constant viscosities";
-  } else if (const Refactorization when = settings.refactorizationFor(true);
-             when != Refactorization::everyIteration) {
-    c.reason = "the default for a state-dependent viscosity with refactorize " +
-               std::string(when == Refactorization::whenSlow ? "whenSlow" : "everyStep") +
-               " (several solves per factorization)";
   } else if (!openBlas) {
-    c.reason =
-        "the default for a state-dependent viscosity without OpenBLAS (mumps would be slower "
-        "with the reference BLAS; install libopenblas0-serial)";
+    c.reason = "the default for " + scene +
+               " without OpenBLAS (mumps would be slower with the reference BLAS; install "
+               "libopenblas0-serial)";
   } else {
-    c.mumpsFromUnknowns = mumpsDefaultFromUnknowns;
-    c.reason =
-        "the default for a state-dependent viscosity with OpenBLAS (a factorization per "
-        "iteration)";
+    c.mumpsFromUnknowns = when == Refactorization::everyIteration ? mumpsDefaultFromUnknowns
+                                                                  : mumpsChordDefaultFromUnknowns;
+    c.reason = "the default for " + scene + " with OpenBLAS" + perFactorization;
   }
   return c;
 }

@@ -13,10 +13,10 @@
 //   }
 //   linear        { solver ldlt; }   // ldlt | mumps | klu | umfpack | sparseLU; default:
 //                 // when the system is symmetric (includeInertia no, divergenceAt end), ldlt,
-//                 // and in a scene with a state-dependent viscosity factorized at every
-//                 // iteration, with OpenBLAS, mumps for systems from 20000 unknowns
-//                 // (chooseLinearSolver); else klu
-//                 // (benchmarks/linearSolvers/README.md)
+//                 // and with OpenBLAS mumps for systems from 20000 unknowns in a scene that
+//                 // factorizes at every iteration (a state-dependent viscosity), from 30000
+//                 // where a factorization serves several solves (water); else klu
+//                 // (chooseLinearSolver; benchmarks/scaling/README.md, "MUMPS by default")
 //   stabilization { tauFactor 1; includeInertia no; }
 //                 // includeInertia yes adds rho (u - u^n)/dt to the PSPG residual: the
 //                 // consistent form, but the matrix is then unsymmetric (LU instead of
@@ -98,23 +98,29 @@ struct StepSettings {
   static StepSettings read(const Dictionary& pfemSolution);
 };
 
-// From this many unknowns a scene with a state-dependent viscosity factorizes with mumps by
-// default: it refactorizes at every nonlinear iteration, one solve per factorization, and
-// MUMPS's dense fronts on OpenBLAS can factorize such systems faster than ldlt: on the
+// From this many unknowns a scene that factorizes at every nonlinear iteration (a
+// state-dependent viscosity, no `refactorize`), one solve per factorization, takes mumps by
+// default: MUMPS's dense fronts on OpenBLAS factorize such systems faster than ldlt, on the
 // sliding block from about 8000 unknowns (20% less CPU at 1.1e4, half at 2.4e4), but on
 // lituyaBay at 8 m (1.1-1.9e4 unknowns, a long shallow reservoir, small fronts) its
 // factorizations were no cheaper (27.4 against 26.1 ms) and its solves 3.5 times dearer:
-// 553 s against 455-505 s. So the switch is where the block's gain is large, 2e4
-// (benchmarks/scaling/README.md, "MUMPS by default").
+// 553 s against 455-505 s. So the switch is where the block's gain is large, 2e4; at 4 m
+// (4.3e4 unknowns) lituyaBay's factorizations are half ldlt's (benchmarks/scaling/README.md,
+// "MUMPS by default").
 extern const int mumpsDefaultFromUnknowns;  // StepSettings.cpp
+// From this many unknowns a scene that keeps a factorization across iterations (water:
+// refactorize whenSlow, about 9 solves per factorization) takes mumps by default: its
+// solves cost 1.6-1.8 times ldlt's, so it needs the larger systems where its factorizations
+// are 2.5 times cheaper: damBreak a/64 (2.7-4.5e4 unknowns) 18% faster, a/48 (1.4-2.5e4) 5%,
+// a/32 6% slower; lituyaBay at 4 m by its factorization and solve times about 10%.
+extern const int mumpsChordDefaultFromUnknowns;  // StepSettings.cpp
 
 // The linear solver of a step solver: the one pfemSolution names; else klu for the
-// unsymmetric system; else, with a state-dependent viscosity factorized at every iteration
-// (no `refactorize`, or everyIteration) and OpenBLAS, mumps from mumpsDefaultFromUnknowns
-// with ldlt below; else ldlt. Water (constant viscosities, refactorize whenSlow) keeps ldlt:
-// it solves several times per factorization, and MUMPS's solves cost twice ldlt's; so does a
-// layer that asks for whenSlow or everyStep. With the reference BLAS MUMPS is slower than
-// ldlt at every measured size. The reason says which rule chose.
+// unsymmetric system; else, with OpenBLAS, ldlt below and mumps from
+// mumpsDefaultFromUnknowns (a factorization per iteration: a state-dependent viscosity with
+// no `refactorize`, or everyIteration) or mumpsChordDefaultFromUnknowns (everyStep,
+// whenSlow: several solves per factorization); with the reference BLAS, with which MUMPS
+// is slower than ldlt at every measured size, ldlt. The reason says which rule chose.
 LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDependentViscosity,
                                       bool openBlas);
 

@@ -287,7 +287,7 @@ TEST(LinearSolver, TimesEachCallForTheSummary) {
   }
 }
 
-// The default of a scene with a state-dependent viscosity: ldlt below the switch, mumps from
+// The default with OpenBLAS (chooseLinearSolver): ldlt below the switch, mumps from
 // it, chosen per analysed pattern; both solve the system.
 TEST(LinearSolver, ASizeSwitchedChoiceTakesMumpsFromItsSize) {
   SaddleSystem s(0.2);

@@ -562,9 +562,11 @@ TEST(StepSettings, DefaultsAndValues) {
   EXPECT_FALSE(s.includeInertia);
 }
 
-// With no `linear { solver ...; }`, the laws choose: a state-dependent viscosity (one
-// factorization per iteration) takes mumps for large systems when the BLAS is OpenBLAS,
-// constant viscosities (water) keep ldlt; a solver that pfemSolution names always wins.
+// With no `linear { solver ...; }`, the laws choose: with OpenBLAS, a state-dependent
+// viscosity (one factorization per iteration) takes mumps from mumpsDefaultFromUnknowns,
+// constant viscosities (water: a factorization kept over several solves) from the larger
+// mumpsChordDefaultFromUnknowns; with the reference BLAS both keep ldlt; a solver that
+// pfemSolution names always wins.
 TEST(StepSettings, TheDefaultLinearSolverFollowsTheLaws) {
   const StepSettings defaults = readSettings("remeshing { alpha 1.3; }");
   EXPECT_FALSE(defaults.linearSolverGiven);
@@ -574,19 +576,29 @@ TEST(StepSettings, TheDefaultLinearSolverFollowsTheLaws) {
   EXPECT_NE(nonlinear.reason.find("state-dependent viscosity"), std::string::npos);
   const LinearSolverChoice water = chooseLinearSolver(defaults, false, true);
   EXPECT_EQ(water.type, LinearSolverType::ldlt);
-  EXPECT_EQ(water.mumpsFromUnknowns, 0);
+  EXPECT_EQ(water.mumpsFromUnknowns, mumpsChordDefaultFromUnknowns);
   EXPECT_NE(water.reason.find("constant viscosities"), std::string::npos);
+  EXPECT_NE(water.reason.find("several solves per factorization"), std::string::npos);
+  // Its solves are dearer than ldlt's, so a chord iteration switches at larger systems.
+  EXPECT_GT(mumpsChordDefaultFromUnknowns, mumpsDefaultFromUnknowns);
   // The reference BLAS makes mumps slower than ldlt: no switch.
-  EXPECT_EQ(chooseLinearSolver(defaults, true, false).mumpsFromUnknowns, 0);
-  // Several solves per factorization (a chord iteration) favour ldlt; every iteration asked
-  // for is the default's case.
+  for (const bool stateDependent : {true, false}) {
+    const LinearSolverChoice reference = chooseLinearSolver(defaults, stateDependent, false);
+    EXPECT_EQ(reference.type, LinearSolverType::ldlt);
+    EXPECT_EQ(reference.mumpsFromUnknowns, 0);
+    EXPECT_NE(reference.reason.find("without OpenBLAS"), std::string::npos);
+  }
+  // What decides is the solves per factorization: a chord iteration asked for by a
+  // landslide switches where water does, every iteration asked for by water where a
+  // landslide does.
   EXPECT_EQ(chooseLinearSolver(readSettings("nonlinear { refactorize whenSlow; }"), true, true)
                 .mumpsFromUnknowns,
-            0);
-  EXPECT_EQ(
-      chooseLinearSolver(readSettings("nonlinear { refactorize everyIteration; }"), true, true)
-          .mumpsFromUnknowns,
-      mumpsDefaultFromUnknowns);
+            mumpsChordDefaultFromUnknowns);
+  for (const bool stateDependent : {true, false})
+    EXPECT_EQ(chooseLinearSolver(readSettings("nonlinear { refactorize everyIteration; }"),
+                                 stateDependent, true)
+                  .mumpsFromUnknowns,
+              mumpsDefaultFromUnknowns);
   for (const char* name : {"ldlt", "umfpack"}) {
     const StepSettings given = readSettings(std::string("linear { solver ") + name + "; }");
     EXPECT_TRUE(given.linearSolverGiven);
@@ -618,7 +630,8 @@ TEST(PfemStepSolver, ChoosesTheLinearSolverByItsLaws) {
   const PfemStepSolver landslide(StepSettings{}, tank.transport), pool(StepSettings{}, waterOnly);
   EXPECT_EQ(landslide.linearSolverChoice().mumpsFromUnknowns,
             openBlasLoaded() ? mumpsDefaultFromUnknowns : 0);
-  EXPECT_EQ(pool.linearSolverChoice().mumpsFromUnknowns, 0);
+  EXPECT_EQ(pool.linearSolverChoice().mumpsFromUnknowns,
+            openBlasLoaded() ? mumpsChordDefaultFromUnknowns : 0);
   EXPECT_EQ(pool.linearSolverChoice().type, LinearSolverType::ldlt);
   StepSettings given;
   given.linearSolver = LinearSolverType::mumps;
