@@ -31,13 +31,15 @@ runs=(
 
 usage() {
   cat <<USAGE
-Usage: benchmarks/scaling/run.sh [-quick] [-keep] [-runs "CASE LEVEL END;..."] [-linear SOLVER] [-help]
+Usage: benchmarks/scaling/run.sh [-quick] [-keep] [-runs "CASE LEVEL END;..."] [-repeat N] [-linear SOLVER] [-help]
 
   -quick  damBreak a/16 and a/32 to 0.03 s, the landslide at 0.04 m to 0.05 s (seconds);
           results into the temporary folder
   -keep   keep the temporary case folders (their path is printed)
   -runs   the runs, separated by ';', each "damBreak N END" (spacing a/N) or
           "landslide SPACING END" (default: $(printf '%s; ' "${runs[@]}"))
+  -repeat N  run each case N times (one after the other, each in its own folder); the
+          tables take the repetition with the shortest elapsed time (default 1)
   -linear SOLVER  add linear { solver SOLVER; } to each case (default: none, the solver's
           own default choice, which its log's second line names)
   -help   print this and exit
@@ -49,6 +51,7 @@ USAGE
 quick=no
 keep=no
 linear=
+repeat=1
 while (($#)); do
   case "$1" in
     -quick | --quick) quick=yes; runs=("damBreak 16 0.03" "damBreak 32 0.03" "landslide 0.04 0.05") ;;
@@ -56,6 +59,11 @@ while (($#)); do
     -runs | --runs)
       [[ $# -ge 2 ]] || { echo "run.sh: -runs needs a list" >&2; exit 1; }
       IFS=';' read -r -a runs <<<"$2"
+      shift
+      ;;
+    -repeat | --repeat)
+      [[ $# -ge 2 && "$2" =~ ^[1-9][0-9]*$ ]] || { echo "run.sh: -repeat needs a positive count" >&2; exit 1; }
+      repeat=$2
       shift
       ;;
     -linear | --linear)
@@ -100,8 +108,10 @@ data=$out/results.tsv
 } >"$data"
 failed=0
 for run in "${runs[@]}"; do
+for ((rep = 1; rep <= repeat; ++rep)); do
   read -r kind level endTime <<<"$run"
   c=$work/$kind-$level-$endTime
+  ((repeat == 1)) || c=$c-run$rep
   mkdir -p "$c"
   case "$kind" in
     damBreak)
@@ -154,6 +164,7 @@ for run in "${runs[@]}"; do
     "$steps" "${retries:-0}" "$iterations" "$factorizations" "$remeshes" "$wall" "$meshing" \
     "$assembly" "$linearSolve" "${analysis:--}" "${factorization:--}" "${solves:--}" "$output" \
     "$elapsed" "$user" "$rss" >>"$data"
+done
 done
 echo "# awk loop after the runs $(hostSpeed) s; load $(cut -d' ' -f1-3 /proc/loadavg)" >>"$data"
 

@@ -6,7 +6,10 @@ A series is one case to one end time at several sizes. Its exponent is the least
 slope of log(time per step) against log(mean nodes), the mean of the nodes at the start and
 at the end (damBreak's count nearly doubles on the way: the mean is nearer what the steps
 saw than either end). The landslide's step is compared with the water's at the same node
-count, read off the damBreak fit of the same kind of run (the shortest end time).
+count, interpolated (log-log) between the two damBreak runs of the same kind (the shortest
+end time) whose node counts bracket it, or the two nearest beyond the ends: the default
+linear solver changes with the size (ldlt, then mumps), so a power law fitted over all
+sizes does not follow the water's times where the switch bends them.
 """
 
 import csv
@@ -68,6 +71,21 @@ for r in ok:
     r["parts"] = {k: (v / steps if v is not None else None) for k, v in parts.items()}
     r["rest"] = r["perStep"] - sum(r["parts"][k] for k in ("meshing", "assembly", "linearSolve"))
 
+# A run repeated (run.sh -repeat N): the repetition with the shortest elapsed time, the
+# whole process, stands for it.
+shortest, repeats = {}, {}
+for r in ok:
+    key = (r["case"], r["level"], r["endTime"])
+    repeats[key] = repeats.get(key, 0) + 1
+    if key not in shortest or (num(r, "elapsed"), num(r, "wall")) < (
+        num(shortest[key], "elapsed"),
+        num(shortest[key], "wall"),
+    ):
+        shortest[key] = r
+ok = [r for r in ok if shortest[(r["case"], r["level"], r["endTime"])] is r]
+for r in ok:
+    r["runs"] = repeats[(r["case"], r["level"], r["endTime"])]
+
 series = {}
 for r in ok:
     series.setdefault((r["case"], r["endTime"]), []).append(r)
@@ -82,16 +100,20 @@ out.append(
     "solve; the linear solve split into analysis (ordering, symbolic), numeric factorization "
     "and solves by the solver's clocks); `rest` = the other parts of the step (motion, "
     "function objects, volume audit, output); `elapsed` the whole process; peak RSS from "
-    "/usr/bin/time -v, per node at the end\n"
+    "/usr/bin/time -v, per node at the end"
 )
+if any(r["runs"] > 1 for r in ok):
+    out.append("- each run repeated (`runs`): its row is the repetition with the shortest elapsed time")
+out.append("")
 
 header = (
-    "| case | size | end [s] | nodes start | nodes end | added | merged | steps (retries) | iter/step "
+    "| case | size | end [s] | runs | nodes start | nodes end | added | merged | steps (retries) | iter/step "
     "| fact/step | ms/step | user CPU ms/step | meshing | assembly | analysis | factorization | solves | rest "
     "| elapsed [s] | peak RSS [MiB] | RSS/node [KiB] |"
 )
 out.append(header)
 out.append("|" + "---|" * 3 + "---:|" * (header.count("|") - 4))
+kept = {id(r) for r in ok}
 
 
 def ms(v):
@@ -99,9 +121,11 @@ def ms(v):
 
 
 for r in rows:
+    if r["status"] == "ok" and id(r) not in kept:
+        continue
     if r["status"] != "ok":
         out.append(
-            f"| {r['case']} | {label(r)} | {r['endTime']} | {r['nodesStart']} | - | - | - | "
+            f"| {r['case']} | {label(r)} | {r['endTime']} | 1 | {r['nodesStart']} | - | - | - | "
             f"{r['steps']} | - | - | - | - | - | - | - | - | - | - | {r['elapsed']} | - | - | {r['status']}"
         )
         continue
@@ -114,7 +138,7 @@ for r in rows:
     else:
         linear = [ms(v) for v in linear]
     out.append(
-        f"| {r['case']} | {label(r)} | {r['endTime']} | {r['nodesStart']} | {r['nodesEnd']} | "
+        f"| {r['case']} | {label(r)} | {r['endTime']} | {r['runs']} | {r['nodesStart']} | {r['nodesEnd']} | "
         f"{r['added']} | {r['merged']} | {steps} ({r['retries']}) | {r['iterPerStep']} | "
         f"{num(r, 'factorizations') / steps:.2f} | {ms(r['perStep'])} | {ms(r['userPerStep'])} | "
         f"{ms(p['meshing'])} | "
@@ -150,16 +174,27 @@ for (case, end), rs in series.items():
     out.append(f"| {case} to {end} s | {', '.join(label(r) for r in rs)} | " + " | ".join(cells) + " |")
 out.append("\nTarget (issue 13): p <= 1.3 for damBreak from a/16 to a/128.\n")
 
-water = [k for k in fits if k[0] == "damBreak"]
-if water and "landslide" in {k[0] for k in fits}:
-    # The water's fit of the shortest end time: its steps are of the same early kind.
+def interpolated(points, x):
+    """y at x on the log-log line through the two points of `points` (sorted by x) that
+    bracket x, or the two nearest beyond the ends."""
+    k = 1
+    while k < len(points) - 1 and points[k][0] < x:
+        k += 1
+    (x0, y0), (x1, y1) = points[k - 1], points[k]
+    slope = math.log(y1 / y0) / math.log(x1 / x0)
+    return y0 * (x / x0) ** slope
+
+
+water = [k for k in series if k[0] == "damBreak" and len(series[k]) >= 2]
+if water and "landslide" in {k[0] for k in series}:
+    # The water of the shortest end time: its steps are of the same early kind.
     wk = min(water, key=lambda k: float(k[1]))
-    slope, intercept = fits[wk]
-    out.append(f"## The landslide's step against water's at the same node count (damBreak to {wk[1]} s fit)\n")
-    out.append("| landslide spacing | mean nodes | landslide ms/step | water ms/step (fit) | ratio | iter/step | fact/step |")
+    points = [(r["meanNodes"], r["perStep"]) for r in series[wk]]
+    out.append(f"## The landslide's step against water's at the same node count (damBreak to {wk[1]} s, interpolated)\n")
+    out.append("| landslide spacing | mean nodes | landslide ms/step | water ms/step (interpolated) | ratio | iter/step | fact/step |")
     out.append("|---|---:|---:|---:|---:|---:|---:|")
     for r in [r for r in ok if r["case"] == "landslide"]:
-        w = math.exp(intercept) * r["meanNodes"] ** slope
+        w = interpolated(points, r["meanNodes"])
         out.append(
             f"| {r['level']} m | {r['meanNodes']:.0f} | {ms(r['perStep'])} | {ms(w)} | "
             f"**{r['perStep'] / w:.2f}** | {r['iterPerStep']} | {num(r, 'factorizations') / int(r['steps']):.2f} |"

@@ -1,7 +1,12 @@
 #include "post/RunStatistics.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstdio>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "io/TimeNames.hpp"
 #include "solve/LinearSolver.hpp"
@@ -101,6 +106,28 @@ void RunStatistics::printSummary(const CaseState& state, int timePrecision,
       "  time folders written on a second thread in %.3f s (output above: what the steps "
       "waited for them)\n",
       writingSeconds);
+  printMemory(state.nodes.size());
+}
+
+// The peak resident memory is a high-water mark (the largest factorization, the heap's
+// fragments); the heap in use at the end is what the run still holds: a leak would make it
+// grow with the steps at the same node count (benchmarks/scaling, "Memory").
+void RunStatistics::printMemory(std::size_t nodes) {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double peakMiB = double(usage.ru_maxrss) / 1024.0;  // KiB on Linux
+  const double perNode = nodes > 0 ? double(usage.ru_maxrss) / double(nodes) : 0.0;
+#if defined(__GLIBC__)
+  const struct mallinfo2 heap = mallinfo2();
+  const double inUseMiB = double(heap.uordblks + heap.hblkhd) / (1024.0 * 1024.0);
+  std::printf(
+      "  memory              peak resident %.1f MiB (%.1f KiB per node at the end), heap in "
+      "use at the end %.1f MiB (%.1f KiB per node)\n",
+      peakMiB, perNode, inUseMiB, nodes > 0 ? inUseMiB * 1024.0 / double(nodes) : 0.0);
+#else
+  std::printf("  memory              peak resident %.1f MiB (%.1f KiB per node at the end)\n",
+              peakMiB, perNode);
+#endif
 }
 
 }  // namespace pfem

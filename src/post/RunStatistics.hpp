@@ -42,6 +42,7 @@ class RunStatistics {
   const std::vector<double>& remeshVolumeChange() const { return remeshVolumeChange_; }
 
  private:
+  static void printMemory(std::size_t nodes);
   Stopwatch wall_;
   double startTime_;
   long steps_ = 0, remeshes_ = 0, iterations_ = 0, retries_ = 0, factorizations_ = 0;

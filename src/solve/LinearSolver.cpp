@@ -52,6 +52,16 @@ void keepFreedMemoryForReuse() {
 #endif
 }
 
+}  // namespace
+
+void returnFreedMemory() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
+
+namespace {
+
 void requireCompressedSquare(const SparseMatrix& matrix) {
   if (!matrix.isCompressed() || matrix.rows() != matrix.cols())
     throw std::logic_error("LinearSolver: expected a compressed square matrix");

@@ -75,6 +75,15 @@ std::string linearSolverDescription(const LinearSolverChoice& choice);
 // with which MUMPS is slower than ldlt (benchmarks/scaling/README.md).
 bool openBlasLoaded();
 
+// The solvers keep freed memory in the process (glibc's mmap and trim thresholds raised on
+// the first makeLinearSolver): a remesh frees the old pattern's factors and the next
+// allocates the new one's, and faulting the pages back in made a factorization after a
+// remesh up to twice as slow. Over a long run the freed fragments pile up in the resident
+// memory, though (a 2000-step sloshing run held 96 MiB for 13.5 MiB in use): this hands the
+// heap's free pages back to the system (malloc_trim), for the time loop to call now and
+// then. No effect on any computed value.
+void returnFreedMemory();
+
 // MUMPS's controls, for the benchmark of its orderings, pivoting and scaling
 // (benchmarks/linearSolvers); makeLinearSolver(LinearSolverType::mumps) uses the defaults.
 struct MumpsOptions {

@@ -4,6 +4,9 @@
 // singular matrices, and the LDL^T solver hands matrices that are not quasi-definite to KLU.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <fstream>
+#include <memory>
 #include <random>
 
 #include "fem/SystemAssembler.hpp"
@@ -308,6 +311,36 @@ TEST(LinearSolver, ASizeSwitchedChoiceTakesMumpsFromItsSize) {
   EXPECT_EQ(linearSolverDescription({LinearSolverType::ldlt, 10000, ""}),
             "mumps from 10000 unknowns, ldlt below");
   EXPECT_EQ(linearSolverDescription({LinearSolverType::klu, 0, ""}), "klu");
+}
+
+// Resident memory of this process [bytes], from /proc/self/statm (its second field, pages).
+double residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  double size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * 4096.0;
+}
+
+// With the solvers' policy on (freed blocks kept for reuse, set by makeLinearSolver), a
+// freed 64 MiB block stays resident; returnFreedMemory hands its pages back. (glibc: the
+// block comes from the heap, below the raised mmap threshold, and no trim follows its free.)
+TEST(LinearSolver, ReturnFreedMemoryHandsFreedPagesBack) {
+#if !defined(__GLIBC__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "glibc's own allocator only";
+#else
+  (void)makeLinearSolver(LinearSolverType::ldlt);
+  constexpr std::size_t bytes = 64u << 20;
+  const double before = residentBytes();
+  {
+    const auto block = std::make_unique<char[]>(bytes);
+    std::memset(block.get(), 1, bytes);  // touch every page
+    ASSERT_GT(residentBytes() - before, 0.9 * bytes);
+  }
+  const double afterFree = residentBytes();
+  EXPECT_GT(afterFree - before, 0.9 * bytes) << "the policy kept nothing";
+  returnFreedMemory();
+  EXPECT_LT(residentBytes() - before, 0.1 * bytes);
+#endif
 }
 
 TEST(LinearSolver, NamesRoundTrip) {

@@ -24,6 +24,7 @@
 #include "post/RunStatistics.hpp"
 #include "post/VolumeAudit.hpp"
 #include "solve/AdaptiveStep.hpp"
+#include "solve/LinearSolver.hpp"
 #include "solve/ParticleMotion.hpp"
 #include "solve/PfemSolutionControls.hpp"
 #include "solve/PfemStepSolver.hpp"
@@ -207,6 +208,10 @@ int main(int argc, char** argv) {
       audit.record(state.time, volumes);
       const std::string functionProgress = functions.execute(state);
       remesher.stepEnded(state);
+      // The heap's free pages back to the system now and then: the linear solvers keep what
+      // a remesh frees for the next mesh, and over thousands of steps the fragments would
+      // pile up (benchmarks/scaling/README.md, "Memory against the length of a run").
+      if (state.timeIndex % 100 == 0) returnFreedMemory();
       const bool written =
           writes.stepEnded(state.time, state.timeIndex) || !control.running(state.time);
       if (written) {
