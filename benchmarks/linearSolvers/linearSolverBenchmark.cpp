@@ -407,9 +407,10 @@ struct StepVariant {
 };
 
 const char* refactorizeName(Refactorization r) {
-  return r == Refactorization::everyIteration ? "everyIteration"
-         : r == Refactorization::everyStep    ? "everyStep"
-                                              : "whenSlow";
+  return r == Refactorization::everyIteration         ? "everyIteration"
+         : r == Refactorization::untilNearlyConverged ? "untilNearlyConverged"
+         : r == Refactorization::everyStep            ? "everyStep"
+                                                      : "whenSlow";
 }
 
 void stepTables(const std::vector<int>& sizes, int steps, bool defaultOnly) {

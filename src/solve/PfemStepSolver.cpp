@@ -404,6 +404,14 @@ struct PfemStepSolver::Impl {
   // Chosen on damBreak columns (benchmarks/linearSolvers/README.md): the total cost is flat
   // around this value, and falls with it on finer cases, where factorizing is dearer.
   static constexpr double slowContraction = 0.3;
+  // untilNearlyConverged keeps M once an update is below this many tolerances: on the
+  // sliding block (0.02 m, to 0.15 s) 10, 30 and 100 took 34%, 42% and 49% fewer
+  // factorizations than every iteration for 0, -2 and +2% iterations, but from 30 on the
+  // deposit at rest (submergedLandslide/atRest) drifted to another static state (bed force
+  // +5.6% against +1.24%; 10 and 3 keep +1.24%). Below 10 tolerances a chord update that
+  // does not contract is not checked (the check below is for larger updates): it can only
+  // stall, and then the step's retry factorizes at every iterate.
+  static constexpr double nearConvergence = 10.0;
   static constexpr double minTangentFraction = 0.3;
   // Whether M carries the viscosity's tangent (the first attempt of a step; the retry of a
   // failed one goes without, see solve()).
@@ -479,8 +487,13 @@ struct PfemStepSolver::Impl {
     // always has the iterate's own viscosity: an M factorized at an earlier iterate of the
     // step (with its tangent) gives a chord iteration with the same fixed point
     // (StepSettings::refactorize says when such a scene uses it).
-    const bool factorize = factorizeNext || !haveFactorization || factorizeEveryIterate ||
-                           refactorize == Refactorization::everyIteration;
+    // untilNearlyConverged: near the fixed point the last M of this step serves on.
+    const bool nearlyConverged =
+        evaluations > 0 && freshThisStep && previousUpdate < nearConvergence * tolerance;
+    const bool factorize =
+        factorizeNext || !haveFactorization || factorizeEveryIterate ||
+        refactorize == Refactorization::everyIteration ||
+        (refactorize == Refactorization::untilNearlyConverged && !nearlyConverged);
     // A fresh factorization needs the matrix; the chord iterations only the residual.
     const long inverted = factorize ? assembler.assemble(positions, *oldVelocity, elementDensity,
                                                          elementViscosity, parameters, &y)

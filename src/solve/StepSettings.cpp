@@ -41,11 +41,13 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
       d->error("andersonDepth",
                "expected a whole number >= 1, found " + std::to_string(s.andersonDepth));
     const std::string when =
-        choice(*d, "refactorize", "whenSlow", {"everyIteration", "everyStep", "whenSlow"});
+        choice(*d, "refactorize", "whenSlow",
+               {"everyIteration", "untilNearlyConverged", "everyStep", "whenSlow"});
     s.refactorizeGiven = d->found("refactorize");
-    s.refactorize = when == "everyIteration" ? Refactorization::everyIteration
-                    : when == "everyStep"    ? Refactorization::everyStep
-                                             : Refactorization::whenSlow;
+    s.refactorize = when == "everyIteration"         ? Refactorization::everyIteration
+                    : when == "untilNearlyConverged" ? Refactorization::untilNearlyConverged
+                    : when == "everyStep"            ? Refactorization::everyStep
+                                                     : Refactorization::whenSlow;
     s.lawPressure =
         choice(*d, "lawPressure", "startOfStep", {"startOfStep", "iterate"}) == "iterate"
             ? LawPressure::iterate
@@ -103,12 +105,12 @@ LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDe
   const Refactorization when = settings.refactorizationFor(stateDependentViscosity);
   const std::string scene =
       stateDependentViscosity ? "a state-dependent viscosity" : "constant viscosities";
+  const bool perIteration = settings.factorizesPerIteration(stateDependentViscosity);
   const std::string perFactorization =
-      when == Refactorization::everyIteration
-          ? " (a factorization per iteration)"
-          : " (refactorize " +
-                std::string(when == Refactorization::whenSlow ? "whenSlow" : "everyStep") +
-                ": several solves per factorization)";
+      perIteration ? " (a factorization per iteration)"
+                   : " (refactorize " +
+                         std::string(when == Refactorization::whenSlow ? "whenSlow" : "everyStep") +
+                         ": several solves per factorization)";
   if (settings.linearSolverGiven || c.type != readDefault) {
     c.reason = "system/pfemSolution's linear { solver " + name + "; }";
   } else if (!settings.symmetricSystem()) {
@@ -119,8 +121,7 @@ LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDe
                " without OpenBLAS (mumps would be slower with the reference BLAS; install "
                "libopenblas0-serial)";
   } else {
-    c.mumpsFromUnknowns = when == Refactorization::everyIteration ? mumpsDefaultFromUnknowns
-                                                                  : mumpsChordDefaultFromUnknowns;
+    c.mumpsFromUnknowns = perIteration ? mumpsDefaultFromUnknowns : mumpsChordDefaultFromUnknowns;
     c.reason = "the default for " + scene + " with OpenBLAS" + perFactorization;
   }
   return c;

@@ -8,7 +8,8 @@
 //       tolerance      1e-6;      // on the scaled update max(|du|/Uref, |dp|/pref)
 //       maxIterations  20;
 //       andersonDepth  3;
-//       refactorize    whenSlow;  // everyIteration | everyStep | whenSlow (see below)
+//       refactorize    whenSlow;  // everyIteration | untilNearlyConverged | everyStep |
+//                                 // whenSlow (see below)
 //       lawPressure    startOfStep; // startOfStep | iterate (see below)
 //   }
 //   linear        { solver ldlt; }   // ldlt | mumps | klu | umfpack | sparseLU; default:
@@ -37,13 +38,19 @@
 // by less than a factor 0.3 (then at the next step; a step that fails with an old M is
 // retried once with a fresh one). At damBreak sizes a factorization costs as much as several
 // iterations (benchmarks/linearSolvers/README.md), hence the default.
-// A scene with a state-dependent viscosity (a BinghamMohrCoulomb material) refactorizes at
-// every iteration unless `refactorize` is given: the matrix changes with the viscosity at
-// each iterate, and where it swings between plug and flow (a landslide entering water) the
-// chord iteration needs many more iterations and retries. Given everyStep or whenSlow, such
-// a scene factorizes at the first iterate of each step, again within the step when an update
-// shrinks by less than the factor 0.3, and at every iterate in the retry of a failed step: on
-// a steady layer (the films) that halves the wall time (benchmarks/landslide/README.md).
+// With untilNearlyConverged, M = A(x(y)) at every iterate until an update is within
+// 10 tolerances of converged; from there M, this step's latest, is kept:
+// near its fixed point the viscosity barely moves, and one more iteration with the last M
+// (its tangent included) costs a solve where a factorization costs 10-60 (Shamanskii's
+// modified Newton). A scene with a state-dependent viscosity (a BinghamMohrCoulomb
+// material) does this unless `refactorize` is given: the matrix changes with the viscosity
+// at each iterate, and where it swings between plug and flow (a landslide entering water)
+// the chord iteration from a step's first iterate needs many more iterations and retries.
+// On the flagship (submergedLandslide) untilNearlyConverged took 24% fewer factorizations
+// than everyIteration (benchmarks/scaling/README.md, "Until nearly converged"). Given everyStep or
+// whenSlow, such a scene factorizes at the first iterate of each step, again within the step when
+// an update shrinks by less than the factor 0.3, and at every iterate in the retry of a failed
+// step: on a steady layer (the films) that halves the wall time (benchmarks/landslide/README.md).
 //
 // lawPressure: the pressure a pressure-dependent law (BinghamMohrCoulomb's yield stress
 // c + p tan(phi)) sees within a step: the element's at the start of the step (the last
@@ -60,7 +67,7 @@
 namespace pfem {
 
 enum class NonlinearSolverType { fixedPoint, anderson };
-enum class Refactorization { everyIteration, everyStep, whenSlow };
+enum class Refactorization { everyIteration, untilNearlyConverged, everyStep, whenSlow };
 enum class LawPressure { startOfStep, iterate };
 
 struct StepSettings {
@@ -86,11 +93,16 @@ struct StepSettings {
   // Whether the step matrix is symmetric (what the ldlt solver needs).
   bool symmetricSystem() const { return !includeInertia && !midpointDivergence; }
 
-  // When a scene refactorizes: `refactorize`, or everyIteration in a scene with a
+  // When a scene refactorizes: `refactorize`, or untilNearlyConverged in a scene with a
   // state-dependent viscosity that did not give the key (see above).
   Refactorization refactorizationFor(bool stateDependentViscosity) const {
     return refactorizeGiven || !stateDependentViscosity ? refactorize
-                                                        : Refactorization::everyIteration;
+                                                        : Refactorization::untilNearlyConverged;
+  }
+  // Whether a scene refactorizes at (nearly) every iteration: one solve per factorization.
+  bool factorizesPerIteration(bool stateDependentViscosity) const {
+    const Refactorization when = refactorizationFor(stateDependentViscosity);
+    return when == Refactorization::everyIteration || when == Refactorization::untilNearlyConverged;
   }
 
   // Reads the `nonlinear`, `linear`, `stabilization` and `continuity` sub-dictionaries of

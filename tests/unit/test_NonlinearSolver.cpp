@@ -476,36 +476,53 @@ TEST(PfemStepSolver, ADilationAskedOfAMohrCoulombPlugInACornerCostsNoViscousPres
   EXPECT_LT(highest, 30 * hydrostatic);
 }
 
-// With a state-dependent viscosity M is factorized at every iteration unless pfemSolution
-// asks otherwise; `refactorize whenSlow` reuses it within a step (a chord iteration) and
-// reaches the same fixed point: both stop within the tolerance on the scaled update, 1e-6
-// of pref = rho g L (about 1.2 kPa here), i.e. 1.2e-3 Pa each; 1e-2 Pa allows for a few
-// such errors accumulated over the five steps.
+// With a state-dependent viscosity and `refactorize everyIteration` M is factorized at every
+// iteration; the default (untilNearlyConverged) keeps the last M once an update is near the
+// tolerance, and `refactorize whenSlow` reuses it within a step (a chord iteration): all
+// reach the same fixed point, each stopping within the tolerance on the scaled update, 1e-6
+// of pref = rho g L (about 1.2 kPa here), i.e. 1.2e-3 Pa; 1e-2 Pa allows for a few such
+// errors accumulated over the five steps.
 TEST(PfemStepSolver, AChordIterationReachesTheSameStateWithFewerFactorizations) {
-  StratifiedTank picard = stratifiedTank(), chord = stratifiedTank();
-  StepSettings reuse;
+  StratifiedTank picard = stratifiedTank(), nearly = stratifiedTank(), chord = stratifiedTank();
+  StepSettings every, reuse;
+  every.refactorize = Refactorization::everyIteration;
+  every.refactorizeGiven = true;
   reuse.refactorize = Refactorization::whenSlow;
   reuse.refactorizeGiven = true;
-  PfemStepSolver everyIteration(StepSettings{}, picard.transport), whenSlow(reuse, chord.transport);
-  int factorizationsPicard = 0, iterationsPicard = 0, factorizationsChord = 0;
+  PfemStepSolver everyIteration(every, picard.transport),
+      byDefault(StepSettings{}, nearly.transport), whenSlow(reuse, chord.transport);
+  int factorizationsPicard = 0, iterationsPicard = 0, factorizationsNearly = 0,
+      iterationsNearly = 0, factorizationsChord = 0;
   for (int step = 0; step < 5; ++step) {
     const StepReport a = everyIteration.solve(picard.state.nodes, picard.state.triangles, 1e-3,
                                               Vector(0, -g), step == 0);
     const StepReport b =
         whenSlow.solve(chord.state.nodes, chord.state.triangles, 1e-3, Vector(0, -g), step == 0);
-    ASSERT_TRUE(a.converged && b.converged) << a.failure << b.failure;
+    const StepReport c =
+        byDefault.solve(nearly.state.nodes, nearly.state.triangles, 1e-3, Vector(0, -g), step == 0);
+    ASSERT_TRUE(a.converged && b.converged && c.converged) << a.failure << b.failure << c.failure;
     factorizationsPicard += a.factorizations;
     iterationsPicard += a.iterations;
     factorizationsChord += b.factorizations;
+    factorizationsNearly += c.factorizations;
+    iterationsNearly += c.iterations;
   }
   EXPECT_EQ(factorizationsPicard, iterationsPicard);
   EXPECT_LT(factorizationsChord, factorizationsPicard);
-  double largest = 0;
-  for (std::size_t n = 0; n < picard.state.nodes.size(); ++n)
+  EXPECT_LT(factorizationsNearly, iterationsNearly);
+  double largest = 0, largestNearly = 0;
+  for (std::size_t n = 0; n < picard.state.nodes.size(); ++n) {
     largest = std::max(largest, std::abs(picard.state.nodes.p[n] - chord.state.nodes.p[n]));
-  std::printf("factorizations %d (every iteration) and %d (whenSlow); pressures within %.3g Pa\n",
-              factorizationsPicard, factorizationsChord, largest);
+    largestNearly =
+        std::max(largestNearly, std::abs(picard.state.nodes.p[n] - nearly.state.nodes.p[n]));
+  }
+  std::printf(
+      "factorizations %d (every iteration), %d of %d iterations (until nearly converged) and "
+      "%d (whenSlow); pressures within %.3g and %.3g Pa\n",
+      factorizationsPicard, factorizationsNearly, iterationsNearly, factorizationsChord,
+      largestNearly, largest);
   EXPECT_LT(largest, 1e-2);
+  EXPECT_LT(largestNearly, 1e-2);
 }
 
 // --- system/pfemSolution: the step settings -------------------------------------------
@@ -537,6 +554,17 @@ TEST(StepSettings, DefaultsAndValues) {
   EXPECT_EQ(defaults.lawPressure, LawPressure::startOfStep);
   EXPECT_EQ(readSettings("nonlinear { lawPressure iterate; }").lawPressure, LawPressure::iterate);
   EXPECT_TRUE(readSettings("nonlinear { refactorize whenSlow; }").refactorizeGiven);
+  // A state-dependent viscosity factorizes at every iteration until nearly converged unless
+  // the key is given; constant viscosities keep the key's default.
+  EXPECT_EQ(defaults.refactorizationFor(true), Refactorization::untilNearlyConverged);
+  EXPECT_EQ(defaults.refactorizationFor(false), Refactorization::whenSlow);
+  EXPECT_TRUE(defaults.factorizesPerIteration(true));
+  EXPECT_FALSE(defaults.factorizesPerIteration(false));
+  const StepSettings literal = readSettings("nonlinear { refactorize everyIteration; }");
+  EXPECT_EQ(literal.refactorizationFor(true), Refactorization::everyIteration);
+  EXPECT_EQ(
+      readSettings("nonlinear { refactorize untilNearlyConverged; }").refactorizationFor(false),
+      Refactorization::untilNearlyConverged);
   EXPECT_EQ(defaults.linearSolver, LinearSolverType::ldlt);
   EXPECT_EQ(readSettings("linear { solver mumps; }").linearSolver, LinearSolverType::mumps);
   EXPECT_EQ(defaults.tauFactor, 1.0);
