@@ -108,8 +108,8 @@ data=$out/results.tsv
 } >"$data"
 failed=0
 for run in "${runs[@]}"; do
+read -r kind level endTime <<<"$run"
 for ((rep = 1; rep <= repeat; ++rep)); do
-  read -r kind level endTime <<<"$run"
   c=$work/$kind-$level-$endTime
   ((repeat == 1)) || c=$c-run$rep
   mkdir -p "$c"

@@ -404,13 +404,16 @@ struct PfemStepSolver::Impl {
   // Chosen on damBreak columns (benchmarks/linearSolvers/README.md): the total cost is flat
   // around this value, and falls with it on finer cases, where factorizing is dearer.
   static constexpr double slowContraction = 0.3;
+  // The contraction check (below) looks only at updates above this many tolerances: nearer,
+  // the step is about to converge anyway.
+  static constexpr double checkedAboveTolerances = 10.0;
   // untilNearlyConverged keeps M once an update is below this many tolerances: on the
   // sliding block (0.02 m, to 0.15 s) 10, 30 and 100 took 34%, 42% and 49% fewer
   // factorizations than every iteration for 0, -2 and +2% iterations, but from 30 on the
   // deposit at rest (submergedLandslide/atRest) drifted to another static state (bed force
-  // +5.6% against +1.24%; 10 and 3 keep +1.24%). Below 10 tolerances a chord update that
-  // does not contract is not checked (the check below is for larger updates): it can only
-  // stall, and then the step's retry factorizes at every iterate.
+  // +5.6% against +1.24%; 10 and 3 keep +1.24%). Below checkedAboveTolerances a chord update
+  // that does not contract is not checked: it can only stall, and then the step's retry
+  // factorizes at every iterate.
   static constexpr double nearConvergence = 10.0;
   static constexpr double minTangentFraction = 0.3;
   // Whether M carries the viscosity's tangent (the first attempt of a step; the retry of a
@@ -537,7 +540,7 @@ struct PfemStepSolver::Impl {
     // A slowly contracting iteration with an old M: refactorize at the next step, or, where
     // the viscosity depends on the iterate (M drifts within the step), at the next iterate.
     const double update = (g - y).cwiseProduct(scale).lpNorm<Eigen::Infinity>();
-    if (!factorize && evaluations > 0 && previousUpdate > 10 * tolerance &&
+    if (!factorize && evaluations > 0 && previousUpdate > checkedAboveTolerances * tolerance &&
         update > slowContraction * previousUpdate) {
       if (laws.anyNonlinear())
         factorizeNext = true;

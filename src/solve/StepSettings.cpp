@@ -76,7 +76,7 @@ StepSettings StepSettings::read(const Dictionary& pfemSolution) {
   if (linear) linear->checkKeys({"solver"});
   const Entry* named = linear ? linear->findEntry("solver") : nullptr;
   if (!named) {
-    s.linearSolver = s.symmetricSystem() ? LinearSolverType::ldlt : LinearSolverType::klu;
+    s.linearSolver = s.defaultLinearSolver();
   } else {
     s.linearSolverGiven = true;
     const std::string name = choice(*linear, "solver", "ldlt", linearSolverNames());
@@ -99,9 +99,6 @@ LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDe
   LinearSolverChoice c;
   c.type = settings.linearSolver;
   const std::string name(linearSolverName(c.type));
-  // A solver set in code (a test, a benchmark) other than read()'s default counts as given.
-  const LinearSolverType readDefault =
-      settings.symmetricSystem() ? LinearSolverType::ldlt : LinearSolverType::klu;
   const Refactorization when = settings.refactorizationFor(stateDependentViscosity);
   const std::string scene =
       stateDependentViscosity ? "a state-dependent viscosity" : "constant viscosities";
@@ -111,7 +108,8 @@ LinearSolverChoice chooseLinearSolver(const StepSettings& settings, bool stateDe
                    : " (refactorize " +
                          std::string(when == Refactorization::whenSlow ? "whenSlow" : "everyStep") +
                          ": several solves per factorization)";
-  if (settings.linearSolverGiven || c.type != readDefault) {
+  // A solver set in code (a test, a benchmark) other than read()'s default counts as given.
+  if (settings.linearSolverGiven || c.type != settings.defaultLinearSolver()) {
     c.reason = "system/pfemSolution's linear { solver " + name + "; }";
   } else if (!settings.symmetricSystem()) {
     c.reason =

@@ -92,6 +92,10 @@ struct StepSettings {
 
   // Whether the step matrix is symmetric (what the ldlt solver needs).
   bool symmetricSystem() const { return !includeInertia && !midpointDivergence; }
+  // The linear solver when pfemSolution names none: ldlt for the symmetric system, else klu.
+  LinearSolverType defaultLinearSolver() const {
+    return symmetricSystem() ? LinearSolverType::ldlt : LinearSolverType::klu;
+  }
 
   // When a scene refactorizes: `refactorize`, or untilNearlyConverged in a scene with a
   // state-dependent viscosity that did not give the key (see above).
